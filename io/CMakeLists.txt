@@ -1,0 +1,10 @@
+# io: scene files (toml++), frames (VTK), the run folder, and the sedisph program.
+add_library(sedisph_io STATIC atomic_file.cpp run.cpp scene_reader.cpp vtu_writer.cpp)
+target_link_libraries(sedisph_io PUBLIC sedisph_solver tomlplusplus::tomlplusplus
+                      VTK::CommonCore VTK::CommonDataModel VTK::IOCore VTK::IOXML)
+target_compile_options(sedisph_io PRIVATE ${SEDISPH_WARNINGS})
+target_compile_definitions(sedisph_io PRIVATE SEDISPH_GIT_REVISION="${SEDISPH_GIT_REVISION}")
+
+add_executable(sedisph sedisph_main.cpp)
+target_link_libraries(sedisph PRIVATE sedisph_io CLI11::CLI11)
+target_compile_options(sedisph PRIVATE ${SEDISPH_WARNINGS})

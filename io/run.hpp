@@ -1,0 +1,36 @@
+// Running a scene into a run folder (docs/output-format.md):
+//   RUN/run.pvd                 the time series (rewritten whole after each frame)
+//   RUN/frames/particles_NNNNNN.vtu   one frame per output interval
+//   RUN/scene.resolved.toml     the scene with every default filled in + git revision
+//   RUN/log.csv                 t, dt, energies, mass ... per log interval
+//   RUN/summary.json            counts, wall time, throughput, active physics
+#pragma once
+
+#include "scene_reader.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace sedisph::io {
+
+struct RunOptions {
+    std::filesystem::path out_dir;
+    int threads = 0; // 0: all cores
+    bool overwrite = false;
+    bool quiet = false;
+};
+
+/// Exit codes of `sedisph run`.
+enum ExitCode : int {
+    exit_ok = 0,
+    exit_fault = 1,     // the simulation hit a runtime fault; frames so far are valid
+    exit_bad_input = 2, // scene or command line rejected; nothing written
+    exit_io = 3,        // output could not be written
+    exit_interrupted = 130,
+};
+
+int run_scene(const LoadedScene& scene, const RunOptions& options);
+
+std::string git_revision();
+
+} // namespace sedisph::io

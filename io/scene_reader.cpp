@@ -1,0 +1,706 @@
+#include "scene_reader.hpp"
+
+#include "solver/registry.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace sedisph::io {
+
+SceneError::SceneError(SourceLocation where_, std::string key_, std::string message_)
+    : std::runtime_error(where_.file + ":" + std::to_string(where_.line) + ":" +
+                         std::to_string(where_.column) + ": " + key_ + ": " + message_),
+      where(std::move(where_)), key(std::move(key_)), message(std::move(message_)) {}
+
+const std::vector<std::string>& output_field_names() {
+    static const std::vector<std::string> names{"velocity", "pressure", "density", "mass",
+                                                "phase",    "kind",     "id"};
+    return names;
+}
+
+namespace {
+
+SourceLocation location_of(const toml::source_region& r, const std::string& fallback) {
+    SourceLocation l;
+    l.file = r.path ? *r.path : fallback;
+    l.line = static_cast<int>(r.begin.line);
+    l.column = static_cast<int>(r.begin.column);
+    return l;
+}
+
+std::string type_name(const toml::node& n) {
+    switch (n.type()) {
+    case toml::node_type::table:
+        return "a table";
+    case toml::node_type::array:
+        return "an array";
+    case toml::node_type::string:
+        return "a string";
+    case toml::node_type::integer:
+        return "an integer";
+    case toml::node_type::floating_point:
+        return "a number";
+    case toml::node_type::boolean:
+        return "a boolean";
+    default:
+        return "a date/time";
+    }
+}
+
+template <class Table> std::string valid_names(const Table& t) {
+    std::string s;
+    for (const auto& e : t)
+        s += (s.empty() ? "" : ", ") + std::string("\"") + std::string(e.name) + "\"";
+    return s;
+}
+
+/// One table of the scene, with the keys it has handed out, so that leftovers (unknown
+/// keys) can be reported.
+class Section {
+  public:
+    Section(const toml::table* t, std::string path, const std::string* file)
+        : t_(t), path_(std::move(path)), file_(file) {}
+
+    bool present() const { return t_ != nullptr; }
+    const std::string& path() const { return path_; }
+    std::string key_path(std::string_view k) const {
+        return path_.empty() ? std::string(k) : path_ + "." + std::string(k);
+    }
+    SourceLocation where() const {
+        return t_ ? location_of(t_->source(), *file_) : SourceLocation{*file_, 1, 1};
+    }
+    SourceLocation where(std::string_view k) const {
+        if (t_)
+            if (const toml::node* n = t_->get(k))
+                return location_of(n->source(), *file_);
+        return where();
+    }
+    [[noreturn]] void fail(std::string_view k, const std::string& msg) const {
+        throw SceneError(where(k), key_path(k), msg);
+    }
+
+    const toml::node* node(std::string_view k) {
+        used_.insert(std::string(k));
+        return t_ ? t_->get(k) : nullptr;
+    }
+    bool has(std::string_view k) const { return t_ && t_->get(k); }
+
+    real number(std::string_view k, std::optional<real> def = {}) {
+        const toml::node* n = node(k);
+        if (!n) {
+            if (def)
+                return *def;
+            fail(k, "missing required number");
+        }
+        if (!n->is_number())
+            fail(k, "expected a number, got " + type_name(*n));
+        const real v = *n->value<double>();
+        if (!std::isfinite(v))
+            fail(k, "expected a finite number");
+        return v;
+    }
+    real positive(std::string_view k, std::optional<real> def = {}) {
+        const real v = number(k, def);
+        if (!(v > 0))
+            fail(k, "expected a positive number, got " + fmt(v));
+        return v;
+    }
+    real in_range(std::string_view k, real lo, real hi, std::optional<real> def = {}) {
+        const real v = number(k, def);
+        if (!(v >= lo && v <= hi))
+            fail(k, "expected a number in [" + fmt(lo) + ", " + fmt(hi) + "], got " + fmt(v));
+        return v;
+    }
+    long integer(std::string_view k, long lo, long hi, long def) {
+        const toml::node* n = node(k);
+        if (!n)
+            return def;
+        if (!n->is_integer())
+            fail(k, "expected an integer, got " + type_name(*n));
+        const long v = static_cast<long>(*n->value<std::int64_t>());
+        if (v < lo || v > hi)
+            fail(k, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                        "], got " + std::to_string(v));
+        return v;
+    }
+    std::string string(std::string_view k, std::optional<std::string> def = {}) {
+        const toml::node* n = node(k);
+        if (!n) {
+            if (def)
+                return *def;
+            fail(k, "missing required string");
+        }
+        if (!n->is_string())
+            fail(k, "expected a string, got " + type_name(*n));
+        return *n->value<std::string>();
+    }
+    bool boolean(std::string_view k, bool def) {
+        const toml::node* n = node(k);
+        if (!n)
+            return def;
+        if (!n->is_boolean())
+            fail(k, "expected true or false, got " + type_name(*n));
+        return *n->value<bool>();
+    }
+    template <class Table>
+    auto choice(std::string_view k, const Table& table, decltype(table[0].value) def) {
+        if (!has(k)) {
+            node(k);
+            return def;
+        }
+        const std::string s = string(k);
+        if (auto v = lookup(table, s))
+            return *v;
+        fail(k, "unknown name \"" + s + "\"; valid names: " + valid_names(table));
+    }
+    Vec2 vec2(std::string_view k, std::optional<Vec2> def = {}) {
+        const toml::node* n = node(k);
+        if (!n) {
+            if (def)
+                return *def;
+            fail(k, "missing required [x, y] pair");
+        }
+        return to_vec2(*n, k);
+    }
+    Vec2 to_vec2(const toml::node& n, std::string_view k) const {
+        const toml::array* a = n.as_array();
+        if (!a || a->size() != 2 || !(*a)[0].is_number() || !(*a)[1].is_number())
+            throw SceneError(
+                location_of(n.source(), *file_), key_path(k),
+                "expected a pair of numbers [x, y], got " +
+                    (a ? "an array of " + std::to_string(a->size()) + " items" : type_name(n)));
+        const Vec2 v{*(*a)[0].value<double>(), *(*a)[1].value<double>()};
+        if (!std::isfinite(v.x) || !std::isfinite(v.y))
+            throw SceneError(location_of(n.source(), *file_), key_path(k),
+                             "expected finite numbers");
+        return v;
+    }
+    std::vector<Vec2> points(std::string_view k, std::size_t min_count) {
+        const toml::node* n = node(k);
+        if (!n)
+            fail(k, "missing required list of points [[x, y], ...]");
+        const toml::array* a = n->as_array();
+        if (!a)
+            fail(k, "expected a list of points [[x, y], ...], got " + type_name(*n));
+        std::vector<Vec2> pts;
+        for (const toml::node& e : *a)
+            pts.push_back(to_vec2(e, k));
+        if (pts.size() < min_count)
+            fail(k, "expected at least " + std::to_string(min_count) + " points, got " +
+                        std::to_string(pts.size()));
+        return pts;
+    }
+    Section sub(std::string_view k) {
+        const toml::node* n = node(k);
+        if (n && !n->is_table())
+            fail(k, "expected a table, got " + type_name(*n));
+        return Section(n ? n->as_table() : nullptr, key_path(k), file_);
+    }
+    /// Reject every key this section has not asked for.
+    void finish() const {
+        if (!t_)
+            return;
+        for (auto&& [k, v] : *t_)
+            if (!used_.count(std::string(k.str()))) {
+                std::string known;
+                for (const auto& u : used_)
+                    known += (known.empty() ? "" : ", ") + u;
+                throw SceneError(location_of(k.source(), *file_), key_path(k.str()),
+                                 "unknown key; valid keys here: " + known);
+            }
+    }
+
+    static std::string fmt(real v) {
+        char buf[64];
+        auto r = std::to_chars(buf, buf + sizeof buf, v);
+        return std::string(buf, r.ptr);
+    }
+
+  private:
+    const toml::table* t_;
+    std::string path_;
+    const std::string* file_;
+    std::set<std::string> used_;
+};
+
+/// Arrays of tables ([[phase]], [[fluid]], ...): each element as a Section.
+std::vector<Section> table_array(Section& root, std::string_view k, const std::string* file,
+                                 toml::table& doc) {
+    std::vector<Section> out;
+    const toml::node* n = root.node(k);
+    if (!n)
+        return out;
+    const toml::array* a = n->as_array();
+    if (!a)
+        root.fail(k,
+                  "expected an array of tables [[" + std::string(k) + "]], got " + type_name(*n));
+    for (std::size_t i = 0; i < a->size(); ++i) {
+        const toml::node& e = (*a)[i];
+        if (!e.is_table())
+            throw SceneError(location_of(e.source(), *file),
+                             std::string(k) + "[" + std::to_string(i) + "]",
+                             "expected a table, got " + type_name(e));
+        out.emplace_back(e.as_table(), std::string(k) + "[" + std::to_string(i) + "]", file);
+    }
+    (void)doc;
+    return out;
+}
+
+/// --set key.path=value: the value parsed as TOML (a bare word is taken as a string).
+void apply_override(toml::table& doc, const std::string& arg) {
+    const SourceLocation where{"--set " + arg, 1, 1};
+    const auto eq = arg.find('=');
+    if (eq == std::string::npos || eq == 0)
+        throw SceneError(where, arg, "expected key.path=value");
+    const std::string path = arg.substr(0, eq), text = arg.substr(eq + 1);
+    toml::table parsed;
+    try {
+        parsed = toml::parse("v = " + text, "--set " + arg);
+    } catch (const toml::parse_error&) {
+        parsed = toml::table{{"v", text}};
+    }
+    // Walk the path: components split at '.', "name[k]" indexes an array of tables.
+    toml::table* t = &doc;
+    std::istringstream ps(path);
+    std::string comp;
+    std::vector<std::string> comps;
+    while (std::getline(ps, comp, '.'))
+        comps.push_back(comp);
+    for (std::size_t c = 0; c < comps.size(); ++c) {
+        std::string name = comps[c];
+        long index = -1;
+        if (auto lb = name.find('['); lb != std::string::npos && name.back() == ']') {
+            index = std::stol(name.substr(lb + 1, name.size() - lb - 2));
+            name = name.substr(0, lb);
+        }
+        if (name.empty())
+            throw SceneError(where, path, "empty component in key path");
+        if (c + 1 == comps.size()) {
+            if (index >= 0)
+                throw SceneError(where, path, "the last component cannot be indexed");
+            parsed.get("v")->visit([&](auto&& v) { t->insert_or_assign(name, v); });
+            return;
+        }
+        toml::node* n = t->get(name);
+        if (index >= 0) {
+            toml::array* a = n ? n->as_array() : nullptr;
+            if (!a || index >= static_cast<long>(a->size()) || !(*a)[index].is_table())
+                throw SceneError(where, path,
+                                 "no table " + name + "[" + std::to_string(index) +
+                                     "] in the scene");
+            t = (*a)[static_cast<std::size_t>(index)].as_table();
+        } else {
+            if (!n) {
+                t->insert(name, toml::table{});
+                n = t->get(name);
+            }
+            if (!n->is_table())
+                throw SceneError(where, path, name + " is not a table");
+            t = n->as_table();
+        }
+    }
+}
+
+} // namespace
+
+LoadedScene read_scene(const std::string& path, const std::vector<std::string>& overrides) {
+    LoadedScene out;
+    out.path = path;
+    toml::table doc;
+    try {
+        doc = toml::parse_file(path);
+    } catch (const toml::parse_error& e) {
+        SourceLocation l = location_of(e.source(), path);
+        if (l.line == 0)
+            throw SceneError({path, 1, 1}, "(file)", std::string(e.description()));
+        throw SceneError(l, "(syntax)", std::string(e.description()));
+    }
+    for (const std::string& o : overrides)
+        apply_override(doc, o);
+
+    const std::string* file = &out.path;
+    Section root(&doc, "", file);
+    SceneSpec& s = out.spec;
+
+    // [scene]
+    {
+        Section m = root.sub("scene");
+        s.name = m.string("name", std::string("scene"));
+        s.description = m.string("description", std::string());
+        m.finish();
+    }
+    // [domain]
+    {
+        Section d = root.sub("domain");
+        if (!d.present())
+            root.fail("domain", "missing required table [domain] (min = [x, y], max = [x, y])");
+        s.domain_min = d.vec2("min");
+        s.domain_max = d.vec2("max");
+        if (!(s.domain_max.x > s.domain_min.x && s.domain_max.y > s.domain_min.y))
+            d.fail("max", "must be above and to the right of domain.min");
+        d.finish();
+        out.locations["domain"] = d.where();
+    }
+    // [discretisation]
+    {
+        Section d = root.sub("discretisation");
+        if (!d.present())
+            root.fail("discretisation", "missing required table [discretisation] (dx = ...)");
+        s.dx = d.positive("dx");
+        s.h_over_dx = d.in_range("h_over_dx", 1.0, 2.5, 1.3);
+        s.kernel = d.choice("kernel", kernel_names, KernelKind::wendland_c2);
+        const real w = s.domain_max.x - s.domain_min.x, hgt = s.domain_max.y - s.domain_min.y;
+        if (s.dx * 4 > std::min(w, hgt))
+            d.fail("dx", "spacing " + Section::fmt(s.dx) +
+                             " m leaves fewer than 4 particles "
+                             "across the domain");
+        if (w / s.dx * hgt / s.dx > 5e8)
+            d.fail("dx", "spacing " + Section::fmt(s.dx) +
+                             " m gives more than 5e8 lattice sites in the domain");
+        d.finish();
+    }
+    // [time]
+    {
+        Section t = root.sub("time");
+        if (!t.present())
+            root.fail("time", "missing required table [time] (end = ..., output_interval = ...)");
+        s.end_time = t.positive("end");
+        s.output_interval = t.positive("output_interval");
+        if (s.output_interval > s.end_time)
+            t.fail("output_interval",
+                   "is longer than the run (time.end = " + Section::fmt(s.end_time) + " s)");
+        if (s.end_time / s.output_interval > 1e6)
+            t.fail("output_interval", "would write more than a million frames");
+        s.cfl = t.in_range("cfl", 1e-3, 1.0, 0.2);
+        s.dt_min = t.positive("dt_min", 1e-9);
+        s.log_interval = t.number("log_interval", 0.0);
+        if (s.log_interval < 0)
+            t.fail("log_interval", "must be >= 0 (0: log at every output)");
+        t.finish();
+    }
+    // [physics]
+    {
+        Section p = root.sub("physics");
+        s.gravity = p.vec2("gravity", Vec2{0, -9.81});
+        if (s.gravity.x != 0)
+            p.fail("gravity", "only gravity along y is supported (hydrostatic start and "
+                              "density diffusion assume it); rotate the geometry instead");
+        s.continuity = p.choice("continuity", continuity_names, ContinuityForm::density);
+        s.density_diffusion = p.choice("density_diffusion", density_diffusion_names,
+                                       DensityDiffusionKind::fourtakas2019);
+        s.delta = p.in_range("delta", 0.0, 1.0, 0.1);
+        if (s.density_diffusion == DensityDiffusionKind::none && p.has("delta"))
+            p.fail("delta", "is set but density_diffusion = \"none\"");
+        s.viscosity = p.choice("viscosity", viscosity_names, ViscosityKind::artificial);
+        s.alpha = p.in_range("alpha", 0.0, 2.0, 0.01);
+        if (s.viscosity != ViscosityKind::artificial && p.has("alpha"))
+            p.fail("alpha", "is the artificial viscosity coefficient, but viscosity = \"" +
+                                std::string(name_of(viscosity_names, s.viscosity)) + "\"");
+        s.sps_cs = p.in_range("sps_cs", 0.0, 1.0, 0.12);
+        s.sps_ci = p.in_range("sps_ci", 0.0, 1.0, 0.0066);
+        if (s.viscosity != ViscosityKind::laminar_sps && (p.has("sps_cs") || p.has("sps_ci")))
+            p.fail(p.has("sps_cs") ? "sps_cs" : "sps_ci",
+                   "SPS constants are set but viscosity is not \"laminar_sps\"");
+        p.finish();
+    }
+    // [boundary]
+    {
+        Section b = root.sub("boundary");
+        s.boundary = b.choice("type", boundary_names, BoundaryKind::dynamic);
+        s.wall_spacing = b.number("spacing", 0.0);
+        if (s.wall_spacing < 0 || (s.wall_spacing > 0 && s.wall_spacing > 2 * s.h()))
+            b.fail("spacing", "must be in (0, 2h] (0 or absent: the default of the type)");
+        s.wall_layers = static_cast<int>(b.integer("layers", 1, 10, 0));
+        if (s.boundary == BoundaryKind::repulsive && b.has("layers"))
+            b.fail("layers", "applies to dynamic walls only; repulsive walls are one row");
+        if (b.has("still_water_level"))
+            s.still_water_level = b.positive("still_water_level");
+        else
+            b.node("still_water_level");
+        s.repulsive_k = b.positive("repulsive_k", 20.0);
+        if (s.boundary == BoundaryKind::dynamic &&
+            (b.has("still_water_level") || b.has("repulsive_k")))
+            b.fail(b.has("repulsive_k") ? "repulsive_k" : "still_water_level",
+                   "applies to repulsive walls only (boundary.type = \"repulsive\")");
+        b.finish();
+    }
+    // [[phase]]
+    for (Section& ph : table_array(root, "phase", file, doc)) {
+        PhaseSpec p;
+        p.name = ph.string("name");
+        for (const PhaseSpec& q : s.phases)
+            if (q.name == p.name)
+                ph.fail("name", "phase \"" + p.name + "\" is defined twice");
+        p.rho0 = ph.positive("rho0");
+        const bool has_c0 = ph.has("c0"), has_speed = ph.has("max_speed");
+        if (has_c0 == has_speed)
+            ph.fail(has_c0 ? "max_speed" : "c0",
+                    "give exactly one of c0 (speed of sound, m/s) or max_speed (the largest "
+                    "expected flow speed; c0 = c0_factor * max_speed)");
+        if (has_c0) {
+            p.c0 = ph.positive("c0");
+            if (ph.has("c0_factor"))
+                ph.fail("c0_factor", "applies with max_speed only");
+            ph.node("max_speed");
+            ph.node("c0_factor");
+        } else {
+            p.c0 = ph.positive("max_speed") * ph.in_range("c0_factor", 1.0, 1000.0, 10.0);
+            ph.node("c0");
+        }
+        p.nu = ph.number("nu", 1.0e-6);
+        if (p.nu < 0)
+            ph.fail("nu", "kinematic viscosity must be >= 0");
+        p.gamma = ph.in_range("gamma", 1.0, 10.0, 7.0);
+        ph.finish();
+        out.locations[ph.path()] = ph.where();
+        s.phases.push_back(p);
+    }
+    if (s.phases.empty())
+        root.fail("phase", "no [[phase]] defined: a scene needs at least one");
+    if (s.phases.size() > 255)
+        root.fail("phase", "at most 255 phases");
+    auto phase_index = [&](Section& sec, const std::string& name) {
+        for (std::size_t k = 0; k < s.phases.size(); ++k)
+            if (s.phases[k].name == name)
+                return static_cast<int>(k);
+        std::string names;
+        for (const PhaseSpec& q : s.phases)
+            names += (names.empty() ? "\"" : ", \"") + q.name + "\"";
+        sec.fail("phase", "phase \"" + name + "\" is not defined; defined phases: " + names);
+    };
+    // [[motion]]
+    for (Section& mo : table_array(root, "motion", file, doc)) {
+        MotionSpec m;
+        m.name = mo.string("name");
+        for (const MotionSpec& q : s.motions)
+            if (q.name == m.name)
+                mo.fail("name", "motion \"" + m.name + "\" is defined twice");
+        m.kind = mo.choice("type", motion_names, MotionKind::linear);
+        m.start = mo.number("start", 0.0);
+        m.end = mo.number("end", s.end_time);
+        if (!(m.end > m.start))
+            mo.fail("end", "must be after start");
+        if (m.kind == MotionKind::linear) {
+            m.velocity = mo.vec2("velocity");
+            if (mo.has("amplitude") || mo.has("period"))
+                mo.fail(mo.has("amplitude") ? "amplitude" : "period",
+                        "applies to type = \"sinusoidal\" only");
+        } else {
+            m.amplitude = mo.vec2("amplitude");
+            m.period = mo.positive("period");
+            if (mo.has("velocity"))
+                mo.fail("velocity", "applies to type = \"linear\" only");
+        }
+        mo.finish();
+        out.locations[mo.path()] = mo.where();
+        s.motions.push_back(m);
+    }
+    // [[fluid]]
+    for (Section& fl : table_array(root, "fluid", file, doc)) {
+        FluidRegion r;
+        r.label = fl.path();
+        r.phase = fl.string("phase");
+        r.phase_index = phase_index(fl, r.phase);
+        const bool box = fl.has("box_min") || fl.has("box_max"), poly = fl.has("polygon");
+        if (box == poly)
+            fl.fail(poly ? "polygon" : "box_min",
+                    "give either box_min and box_max, or polygon, for the region");
+        if (box) {
+            const Vec2 lo = fl.vec2("box_min"), hi = fl.vec2("box_max");
+            if (!(hi.x > lo.x && hi.y > lo.y))
+                fl.fail("box_max", "must be above and to the right of box_min");
+            r.polygon = {lo, {hi.x, lo.y}, hi, {lo.x, hi.y}};
+            fl.node("polygon");
+        } else {
+            r.polygon = fl.points("polygon", 3);
+            if (polygon_area(r.polygon) <= 0)
+                fl.fail("polygon", "has zero area");
+            fl.node("box_min");
+            fl.node("box_max");
+        }
+        fl.finish();
+        out.locations[r.label] = fl.where();
+        out.locations[r.label + ".polygon"] = fl.where(box ? "box_min" : "polygon");
+        s.fluids.push_back(r);
+    }
+    if (s.fluids.empty())
+        root.fail("fluid", "no [[fluid]] region defined: a scene needs at least one");
+    // [[wall]]
+    for (Section& wa : table_array(root, "wall", file, doc)) {
+        WallSpec w;
+        w.label = wa.path();
+        w.points = wa.points("points", 2);
+        for (std::size_t k = 1; k < w.points.size(); ++k)
+            if (norm(w.points[k] - w.points[k - 1]) < 1e-12)
+                wa.fail("points",
+                        "two consecutive points coincide (point " + std::to_string(k) + ")");
+        w.flip_normal = wa.boolean("flip_normal", false);
+        w.motion = wa.string("motion", std::string());
+        if (!w.motion.empty()) {
+            for (std::size_t k = 0; k < s.motions.size(); ++k)
+                if (s.motions[k].name == w.motion)
+                    w.motion_index = static_cast<int>(k);
+            if (w.motion_index < 0)
+                wa.fail("motion", "motion \"" + w.motion + "\" is not defined in a [[motion]]");
+        }
+        wa.finish();
+        out.locations[w.label] = wa.where();
+        out.locations[w.label + ".points"] = wa.where("points");
+        s.walls.push_back(w);
+    }
+    if (s.walls.empty() && s.boundary == BoundaryKind::repulsive)
+        root.fail("wall", "boundary.type = \"repulsive\" but no [[wall]] is defined");
+    // [output]
+    {
+        Section o = root.sub("output");
+        s.fields = output_field_names();
+        if (const toml::node* n = o.node("fields")) {
+            const toml::array* a = n->as_array();
+            if (!a)
+                o.fail("fields", "expected a list of field names");
+            s.fields.clear();
+            for (const toml::node& e : *a) {
+                const auto v = e.value<std::string>();
+                const auto& valid = output_field_names();
+                if (!v || std::find(valid.begin(), valid.end(), *v) == valid.end()) {
+                    std::string names;
+                    for (const auto& f : valid)
+                        names += (names.empty() ? "" : ", ") + f;
+                    throw SceneError(location_of(e.source(), *file), "output.fields",
+                                     "unknown field " + (v ? "\"" + *v + "\"" : type_name(e)) +
+                                         "; valid fields: " + names);
+                }
+                s.fields.push_back(*v);
+            }
+        }
+        s.compress = o.boolean("compress", true);
+        o.finish();
+    }
+    // Provenance written into resolved scenes: accepted and ignored.
+    {
+        Section pv = root.sub("provenance");
+        pv.node("git_revision");
+        pv.node("sedisph_version");
+        pv.finish();
+    }
+    root.finish();
+    return out;
+}
+
+BuiltScene build_checked(const LoadedScene& scene) {
+    try {
+        return build_particles(scene.spec);
+    } catch (const GeometryError& e) {
+        auto it = scene.locations.find(e.label + "." + e.key);
+        if (it == scene.locations.end())
+            it = scene.locations.find(e.label);
+        const SourceLocation where =
+            it != scene.locations.end() ? it->second : SourceLocation{scene.path, 1, 1};
+        throw SceneError(where, e.label + "." + e.key, e.what());
+    }
+}
+
+namespace {
+std::string num(real v) {
+    if (std::isinf(v))
+        return v > 0 ? "inf" : "-inf";
+    char buf[64];
+    auto r = std::to_chars(buf, buf + sizeof buf, v);
+    std::string s(buf, r.ptr);
+    if (s.find_first_of(".eE") == std::string::npos && s.find("inf") == std::string::npos &&
+        s.find("nan") == std::string::npos)
+        s += ".0";
+    return s;
+}
+std::string vec(Vec2 v) {
+    std::string s("[");
+    s.append(num(v.x)).append(", ").append(num(v.y)).append("]");
+    return s;
+}
+std::string quoted(const std::string& s) {
+    std::string o = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\')
+            o += '\\';
+        if (c == '\n') {
+            o += "\\n";
+            continue;
+        }
+        o += c;
+    }
+    return o + "\"";
+}
+} // namespace
+
+std::string resolved_toml(const SceneSpec& s, const std::string& git_revision) {
+    std::ostringstream o;
+    o << "# Resolved scene: every default filled in. `sedisph run` reads it as it is.\n\n";
+    o << "[provenance]\ngit_revision = " << quoted(git_revision) << "\n\n";
+    o << "[scene]\nname = " << quoted(s.name) << "\ndescription = " << quoted(s.description)
+      << "\n\n";
+    o << "[domain]\nmin = " << vec(s.domain_min) << "\nmax = " << vec(s.domain_max) << "\n\n";
+    o << "[discretisation]\ndx = " << num(s.dx) << "\nh_over_dx = " << num(s.h_over_dx)
+      << "\nkernel = " << quoted(std::string(name_of(kernel_names, s.kernel))) << "\n\n";
+    o << "[time]\nend = " << num(s.end_time) << "\noutput_interval = " << num(s.output_interval)
+      << "\ncfl = " << num(s.cfl) << "\ndt_min = " << num(s.dt_min)
+      << "\nlog_interval = " << num(s.log_interval) << "\n\n";
+    o << "[physics]\ngravity = " << vec(s.gravity)
+      << "\ncontinuity = " << quoted(std::string(name_of(continuity_names, s.continuity)))
+      << "\ndensity_diffusion = "
+      << quoted(std::string(name_of(density_diffusion_names, s.density_diffusion))) << "\n";
+    if (s.density_diffusion != DensityDiffusionKind::none)
+        o << "delta = " << num(s.delta) << "\n";
+    o << "viscosity = " << quoted(std::string(name_of(viscosity_names, s.viscosity))) << "\n";
+    if (s.viscosity == ViscosityKind::artificial)
+        o << "alpha = " << num(s.alpha) << "\n";
+    if (s.viscosity == ViscosityKind::laminar_sps)
+        o << "sps_cs = " << num(s.sps_cs) << "\nsps_ci = " << num(s.sps_ci) << "\n";
+    o << "\n[boundary]\ntype = " << quoted(std::string(name_of(boundary_names, s.boundary)))
+      << "\nspacing = " << num(s.wall_spacing) << "\n";
+    if (s.boundary == BoundaryKind::dynamic)
+        o << "layers = " << (s.wall_layers > 0 ? std::to_string(s.wall_layers) : "0") << "\n";
+    else {
+        if (!std::isnan(s.still_water_level))
+            o << "still_water_level = " << num(s.still_water_level) << "\n";
+        o << "repulsive_k = " << num(s.repulsive_k) << "\n";
+    }
+    for (const PhaseSpec& p : s.phases)
+        o << "\n[[phase]]\nname = " << quoted(p.name) << "\nrho0 = " << num(p.rho0)
+          << "\nc0 = " << num(p.c0) << "\nnu = " << num(p.nu) << "\ngamma = " << num(p.gamma)
+          << "\n";
+    for (const MotionSpec& m : s.motions) {
+        o << "\n[[motion]]\nname = " << quoted(m.name)
+          << "\ntype = " << quoted(std::string(name_of(motion_names, m.kind)))
+          << "\nstart = " << num(m.start) << "\nend = " << num(m.end) << "\n";
+        if (m.kind == MotionKind::linear)
+            o << "velocity = " << vec(m.velocity) << "\n";
+        else
+            o << "amplitude = " << vec(m.amplitude) << "\nperiod = " << num(m.period) << "\n";
+    }
+    for (const FluidRegion& f : s.fluids) {
+        o << "\n[[fluid]]\nphase = " << quoted(f.phase) << "\npolygon = [";
+        for (std::size_t k = 0; k < f.polygon.size(); ++k)
+            o << (k ? ", " : "") << vec(f.polygon[k]);
+        o << "]\n";
+    }
+    for (const WallSpec& w : s.walls) {
+        o << "\n[[wall]]\npoints = [";
+        for (std::size_t k = 0; k < w.points.size(); ++k)
+            o << (k ? ", " : "") << vec(w.points[k]);
+        o << "]\nflip_normal = " << (w.flip_normal ? "true" : "false") << "\n";
+        if (!w.motion.empty())
+            o << "motion = " << quoted(w.motion) << "\n";
+    }
+    o << "\n[output]\nfields = [";
+    for (std::size_t k = 0; k < s.fields.size(); ++k)
+        o << (k ? ", " : "") << quoted(s.fields[k]);
+    o << "]\ncompress = " << (s.compress ? "true" : "false") << "\n";
+    return o.str();
+}
+
+} // namespace sedisph::io

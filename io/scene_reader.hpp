@@ -1,0 +1,49 @@
+// Reading scene files (TOML) into sedisph::SceneSpec, strictly: an unknown key, a wrong
+// type, a missing required value, an out-of-range value or a contradiction is a
+// SceneError naming the file, line, column and key. The format is docs/scene-format.md.
+#pragma once
+
+#include "solver/builder.hpp"
+#include "solver/scene.hpp"
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sedisph::io {
+
+struct SourceLocation {
+    std::string file;
+    int line = 0;
+    int column = 0;
+};
+
+struct SceneError : std::runtime_error {
+    SceneError(SourceLocation where_, std::string key_, std::string message_);
+    SourceLocation where;
+    std::string key;
+    std::string message;
+};
+
+struct LoadedScene {
+    SceneSpec spec;
+    std::string path;
+    /// Where each item ("fluid[1]", "wall[0]", ...) and key path was written.
+    std::map<std::string, SourceLocation> locations;
+};
+
+/// Read and validate a scene. `overrides` are "key.path=value" strings (--set) applied
+/// on top of the file; their errors name the --set argument.
+LoadedScene read_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// Build the particles, turning a GeometryError into a SceneError at the offending item.
+BuiltScene build_checked(const LoadedScene& scene);
+
+/// The resolved scene as TOML: every default filled in, readable by read_scene.
+std::string resolved_toml(const SceneSpec& spec, const std::string& git_revision);
+
+/// The valid names of the output fields.
+const std::vector<std::string>& output_field_names();
+
+} // namespace sedisph::io

@@ -1,0 +1,183 @@
+#include "vtu_writer.hpp"
+
+#include "atomic_file.hpp"
+#include "solver/registry.hpp"
+
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkStringArray.h>
+#include <vtkTypeUInt32Array.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+#include <vtkZLibDataCompressor.h>
+
+#include <algorithm>
+#include <charconv>
+#include <sstream>
+
+namespace sedisph::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+bool wants(const FrameInfo& info, const char* name) {
+    return std::find(info.fields.begin(), info.fields.end(), name) != info.fields.end();
+}
+
+vtkNew<vtkDoubleArray> scalar(const char* name, const std::vector<real>& v) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->SetNumberOfValues(static_cast<vtkIdType>(v.size()));
+    std::copy(v.begin(), v.end(), a->GetPointer(0));
+    return a;
+}
+
+std::string number(double v) {
+    char buf[64];
+    auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+}
+} // namespace
+
+void write_vtu(const fs::path& path, const Particles& P, const SceneSpec& scene,
+               const FrameInfo& info) {
+    const auto n = static_cast<vtkIdType>(P.size());
+    vtkNew<vtkUnstructuredGrid> grid;
+
+    vtkNew<vtkDoubleArray> xyz;
+    xyz->SetNumberOfComponents(3);
+    xyz->SetNumberOfTuples(n);
+    double* px = xyz->GetPointer(0);
+    for (vtkIdType i = 0; i < n; ++i) {
+        px[3 * i] = P.x[static_cast<std::size_t>(i)];
+        px[3 * i + 1] = P.y[static_cast<std::size_t>(i)];
+        px[3 * i + 2] = 0;
+    }
+    vtkNew<vtkPoints> points;
+    points->SetData(xyz);
+    grid->SetPoints(points);
+
+    // One VTK_VERTEX per particle.
+    vtkNew<vtkIdTypeArray> offsets, conn;
+    offsets->SetNumberOfValues(n + 1);
+    conn->SetNumberOfValues(n);
+    for (vtkIdType i = 0; i < n; ++i) {
+        offsets->SetValue(i, i);
+        conn->SetValue(i, i);
+    }
+    offsets->SetValue(n, n);
+    vtkNew<vtkCellArray> cells;
+    cells->SetData(offsets, conn);
+    grid->SetCells(VTK_VERTEX, cells);
+
+    vtkPointData* pd = grid->GetPointData();
+    if (wants(info, "velocity")) {
+        vtkNew<vtkDoubleArray> v;
+        v->SetName("velocity");
+        v->SetNumberOfComponents(3);
+        v->SetNumberOfTuples(n);
+        double* pv = v->GetPointer(0);
+        for (vtkIdType i = 0; i < n; ++i) {
+            pv[3 * i] = P.vx[static_cast<std::size_t>(i)];
+            pv[3 * i + 1] = P.vy[static_cast<std::size_t>(i)];
+            pv[3 * i + 2] = 0;
+        }
+        pd->AddArray(v);
+        pd->SetActiveVectors("velocity");
+    }
+    if (wants(info, "pressure"))
+        pd->AddArray(scalar("pressure", P.p));
+    if (wants(info, "density"))
+        pd->AddArray(scalar("density", P.rho));
+    if (wants(info, "mass"))
+        pd->AddArray(scalar("mass", P.m));
+    if (wants(info, "phase")) {
+        vtkNew<vtkUnsignedCharArray> a;
+        a->SetName("phase");
+        a->SetNumberOfValues(n);
+        std::copy(P.phase.begin(), P.phase.end(), a->GetPointer(0));
+        pd->AddArray(a);
+    }
+    if (wants(info, "kind")) {
+        vtkNew<vtkUnsignedCharArray> a;
+        a->SetName("kind");
+        a->SetNumberOfValues(n);
+        for (vtkIdType i = 0; i < n; ++i)
+            a->SetValue(i, static_cast<unsigned char>(P.kind[static_cast<std::size_t>(i)]));
+        pd->AddArray(a);
+    }
+    if (wants(info, "id")) {
+        vtkNew<vtkTypeUInt32Array> a;
+        a->SetName("id");
+        a->SetNumberOfValues(n);
+        std::copy(P.id.begin(), P.id.end(), a->GetPointer(0));
+        pd->AddArray(a);
+    }
+
+    vtkFieldData* fd = grid->GetFieldData();
+    auto field = [&](const char* name, double v) {
+        vtkNew<vtkDoubleArray> a;
+        a->SetName(name);
+        a->SetNumberOfValues(1);
+        a->SetValue(0, v);
+        fd->AddArray(a);
+    };
+    field("TimeValue", info.time);
+    field("dx", scene.dx);
+    field("h", scene.h());
+    {
+        vtkNew<vtkStringArray> k;
+        k->SetName("kernel");
+        k->InsertNextValue(std::string(name_of(kernel_names, scene.kernel)));
+        fd->AddArray(k);
+        vtkNew<vtkStringArray> names;
+        names->SetName("phase_names");
+        vtkNew<vtkDoubleArray> rho0;
+        rho0->SetName("phase_rho0");
+        for (const PhaseSpec& ph : scene.phases) {
+            names->InsertNextValue(ph.name);
+            rho0->InsertNextValue(ph.rho0);
+        }
+        fd->AddArray(names);
+        fd->AddArray(rho0);
+    }
+
+    write_atomically(path, [&](const fs::path& tmp) {
+        vtkNew<vtkXMLUnstructuredGridWriter> w;
+        w->SetFileName(tmp.c_str());
+        w->SetInputData(grid);
+        w->SetDataModeToAppended();
+        w->EncodeAppendedDataOff();
+        w->SetHeaderTypeToUInt64();
+        if (info.compress) {
+            vtkNew<vtkZLibDataCompressor> z;
+            z->SetCompressionLevel(1); // fastest zlib level: output stays a small share of a run
+            w->SetCompressor(z);
+        } else {
+            w->SetCompressorTypeToNone();
+        }
+        if (w->Write() != 1)
+            throw WriteError("cannot write frame " + path.string() +
+                             " (disk full or folder not writable?)");
+    });
+}
+
+void write_pvd(const fs::path& path, const std::vector<std::pair<double, std::string>>& frames) {
+    std::ostringstream o;
+    o << "<?xml version=\"1.0\"?>\n"
+         "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+         "  <Collection>\n";
+    for (const auto& [t, file] : frames)
+        o << "    <DataSet timestep=\"" << number(t) << "\" group=\"\" part=\"0\" file=\"" << file
+          << "\"/>\n";
+    o << "  </Collection>\n</VTKFile>\n";
+    write_text_atomically(path, o.str());
+}
+
+} // namespace sedisph::io

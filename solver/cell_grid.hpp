@@ -1,0 +1,146 @@
+// Counting-sort cell grid for neighbour search (2D).
+//
+// Cells are squares of side >= the kernel support 2h, so every neighbour of a particle
+// lies in its own cell or one of the eight around it. Cells are numbered row by row
+// (c = cy * ncx + cx), so the three cells of one row are consecutive and their particles
+// form ONE contiguous range of the sorted list: the neighbour loop is three range loops.
+//
+// The sort is a stable counting sort: particles of one cell keep their index order.
+// It runs on fixed chunks (their number depends on N only, never on the thread count),
+// so the sorted order, the neighbour order and every floating-point sum built on it are
+// the same whatever the number of threads.
+//
+// Particles outside the domain go to one extra bucket after the last cell; they are
+// never anyone's neighbour, and `outside()` lists them so the solver can remove them.
+#pragma once
+
+#include "parallel.hpp"
+#include "types.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace sedisph {
+
+class CellGrid {
+  public:
+    using index = std::uint32_t;
+
+    CellGrid() = default;
+    CellGrid(Vec2 lo, Vec2 hi, real min_cell_size) { reset(lo, hi, min_cell_size); }
+
+    void reset(Vec2 lo, Vec2 hi, real min_cell_size) {
+        lo_ = lo;
+        hi_ = hi;
+        ncx_ = std::max<std::int64_t>(1, static_cast<std::int64_t>((hi.x - lo.x) / min_cell_size));
+        ncy_ = std::max<std::int64_t>(1, static_cast<std::int64_t>((hi.y - lo.y) / min_cell_size));
+        // Cells are stretched to fill the domain exactly, never shrunk below the support.
+        inv_cx_ = static_cast<real>(ncx_) / (hi.x - lo.x);
+        inv_cy_ = static_cast<real>(ncy_) / (hi.y - lo.y);
+    }
+
+    std::int64_t ncx() const { return ncx_; }
+    std::int64_t ncy() const { return ncy_; }
+    std::size_t cell_count() const { return static_cast<std::size_t>(ncx_ * ncy_); }
+
+    /// Cell of a point, or cell_count() when it is outside the domain (or NaN).
+    std::size_t cell_of(real x, real y) const {
+        const real fx = (x - lo_.x) * inv_cx_;
+        const real fy = (y - lo_.y) * inv_cy_;
+        // Written so that NaN fails the test and lands outside.
+        if (!(fx >= 0 && fy >= 0 && fx < static_cast<real>(ncx_) && fy < static_cast<real>(ncy_)))
+            return cell_count();
+        return static_cast<std::size_t>(static_cast<std::int64_t>(fy) * ncx_ +
+                                        static_cast<std::int64_t>(fx));
+    }
+
+    /// Sort particle indices [0, n) by cell. Deterministic; parallel over fixed chunks.
+    void build(std::span<const real> x, std::span<const real> y) {
+        const std::size_t n = x.size();
+        const std::size_t nc = cell_count() + 1; // + the outside bucket
+        cell_.resize(n);
+        parallel_for_each(
+            n, [&](std::size_t i) { cell_[i] = static_cast<index>(cell_of(x[i], y[i])); });
+
+        // Chunk count depends on n only: 64k particles per chunk, at most 16 chunks.
+        const std::size_t chunks = std::clamp<std::size_t>((n + 65535) / 65536, 1, 16);
+        const std::size_t chunk_len = (n + chunks - 1) / chunks;
+        counts_.assign(chunks * nc, 0);
+        tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
+            index* cnt = counts_.data() + c * nc;
+            const std::size_t b = c * chunk_len, e = std::min(n, b + chunk_len);
+            for (std::size_t i = b; i < e; ++i)
+                ++cnt[cell_[i]];
+        });
+        // Exclusive prefix over (cell, chunk): the position of chunk c's first particle
+        // of each cell. Sequential: O(cells x chunks), small next to the force loop.
+        start_.resize(nc + 1);
+        index running = 0;
+        for (std::size_t k = 0; k < nc; ++k) {
+            start_[k] = running;
+            for (std::size_t c = 0; c < chunks; ++c) {
+                index& slot = counts_[c * nc + k];
+                const index cnt = slot;
+                slot = running;
+                running += cnt;
+            }
+        }
+        start_[nc] = running;
+        sorted_.resize(n);
+        tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
+            index* pos = counts_.data() + c * nc;
+            const std::size_t b = c * chunk_len, e = std::min(n, b + chunk_len);
+            for (std::size_t i = b; i < e; ++i)
+                sorted_[pos[cell_[i]]++] = static_cast<index>(i);
+        });
+    }
+
+    /// Particle indices in cell order; the inside ones first, then the outside bucket.
+    std::span<const index> sorted() const { return sorted_; }
+    /// Number of particles inside the domain (the first inside() entries of sorted()).
+    std::size_t inside() const { return start_.empty() ? 0 : start_[cell_count()]; }
+    std::span<const index> outside() const {
+        return std::span<const index>(sorted_).subspan(inside());
+    }
+    std::size_t cell_of_particle(std::size_t i) const { return cell_[i]; }
+
+    /// f(j, dx, dy, r2) for every particle j != i with |r_i - r_j| < radius, where
+    /// (dx, dy) = r_i - r_j. The order is fixed: rows bottom to top, then sorted order.
+    template <class F>
+    void for_each_neighbor(std::size_t i, std::span<const real> x, std::span<const real> y,
+                           real radius, F&& f) const {
+        const std::size_t c = cell_[i];
+        if (c >= cell_count())
+            return;
+        const std::int64_t cy = static_cast<std::int64_t>(c) / ncx_;
+        const std::int64_t cx = static_cast<std::int64_t>(c) - cy * ncx_;
+        const std::int64_t x0 = std::max<std::int64_t>(cx - 1, 0);
+        const std::int64_t x1 = std::min<std::int64_t>(cx + 1, ncx_ - 1);
+        const real xi = x[i], yi = y[i], r2max = radius * radius;
+        for (std::int64_t row = std::max<std::int64_t>(cy - 1, 0);
+             row <= std::min<std::int64_t>(cy + 1, ncy_ - 1); ++row) {
+            const index kb = start_[static_cast<std::size_t>(row * ncx_ + x0)];
+            const index ke = start_[static_cast<std::size_t>(row * ncx_ + x1 + 1)];
+            for (index k = kb; k < ke; ++k) {
+                const index j = sorted_[k];
+                const real dx = xi - x[j], dy = yi - y[j];
+                const real r2 = dx * dx + dy * dy;
+                if (r2 < r2max && j != i)
+                    f(static_cast<std::size_t>(j), dx, dy, r2);
+            }
+        }
+    }
+
+  private:
+    Vec2 lo_{}, hi_{};
+    std::int64_t ncx_ = 1, ncy_ = 1;
+    real inv_cx_ = 1, inv_cy_ = 1;
+    std::vector<index> cell_;   // cell of each particle
+    std::vector<index> counts_; // per (chunk, cell) scratch
+    std::vector<index> start_;  // first sorted position of each cell, + end sentinel
+    std::vector<index> sorted_; // particle indices in cell order
+};
+
+} // namespace sedisph

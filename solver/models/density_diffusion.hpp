@@ -1,0 +1,60 @@
+// Density diffusion (delta-SPH) terms added to the continuity equation. They remove
+// the high-frequency pressure noise of plain weakly-compressible SPH.
+//
+// Molteni & Colagrossi (2009), Comput. Phys. Commun. 180:861:
+//   Drho_i/Dt += delta h c0 sum_j psi_ij (r_ji . grad_i W_ij) / (r_ij^2 + eta^2) m_j / rho_j,
+//   psi_ij = 2 (rho_j - rho_i).
+// Fourtakas et al. (2019), Comput. Fluids 190:346: the same with the hydrostatic part of
+// the density difference removed, so that a still tank is not diffused towards uniform
+// density (which would make it sink):
+//   psi_ij = 2 [(rho_j - rho_i) - (rho_j^H - rho_i^H)],
+//   rho_j^H - rho_i^H = rho0 ((1 + rho0 g (y_i - y_j) / B)^(1/gamma) - 1).
+// delta [-] = 0.1 (DualSPHysics' default). Applied between fluid particles of the same
+// phase only: across walls there is no meaningful density field, and across a phase
+// interface it would smear the density jump (DualSPHysics-NNewtonian does the same).
+#pragma once
+
+#include "pair.hpp"
+
+namespace sedisph {
+
+/// Constants of one phase that pair models need.
+struct PhaseConstants {
+    real rho0, c0, inv_B, inv_gamma, nu;
+};
+
+struct NoDensityDiffusion {
+    static constexpr bool active = false;
+    void apply(const Pair&, Acc&, const PhaseConstants&) const {}
+};
+
+struct DensityDiffusionMolteni2009 {
+    static constexpr bool active = true;
+    real delta_h; // delta * h [m]
+    real eta2;
+
+    void apply(const Pair& q, Acc& a, const PhaseConstants& ph) const {
+        const real psi = 2 * (q.rho_j - q.rho_i);
+        // r_ji . grad_i W_ij = -F r^2 (>= 0)
+        a.drho += delta_h * ph.c0 * psi * (-q.F * q.r2) / (q.r2 + eta2) * q.m_j / q.rho_j;
+    }
+};
+
+struct DensityDiffusionFourtakas2019 {
+    static constexpr bool active = true;
+    real delta_h;
+    real eta2;
+    real g; // |gravity| [m/s^2], acting along -y
+
+    void apply(const Pair& q, Acc& a, const PhaseConstants& ph) const {
+        // (1 + x)^(1/gamma) - 1 with x = rho0 g (y_i - y_j) / B ~ 1e-3: a three-term
+        // series is exact to round-off there and avoids a pow() per pair.
+        const real x = ph.rho0 * g * (q.yi - q.yj) * ph.inv_B;
+        const real k = ph.inv_gamma;
+        const real drho_h = ph.rho0 * k * x * (1 + 0.5 * (k - 1) * x * (1 + (k - 2) * x / 3));
+        const real psi = 2 * ((q.rho_j - q.rho_i) - drho_h);
+        a.drho += delta_h * ph.c0 * psi * (-q.F * q.r2) / (q.r2 + eta2) * q.m_j / q.rho_j;
+    }
+};
+
+} // namespace sedisph

@@ -1,0 +1,59 @@
+// Viscous terms of the momentum equation (method.md §2, eq. 4).
+//
+// ViscosityMorris1997 is the documented prototype of a pair model: copy it for a new one.
+#pragma once
+
+#include "pair.hpp"
+
+namespace sedisph {
+
+/// Inviscid: the empty stand-in.
+struct NoViscosity {
+    static constexpr const char* name = "none";
+    void apply(const Pair&, Acc&) const {}
+};
+
+/// Monaghan (1992) artificial viscosity:
+///   Dv_i/Dt += - sum_j m_j Pi_ij grad_i W_ij,
+///   Pi_ij = -alpha cbar_ij mu_ij / rhobar_ij   if v_ij . r_ij < 0, else 0,
+///   mu_ij = h v_ij . r_ij / (r_ij^2 + eta^2),  eta^2 = 0.01 h^2.
+/// alpha [-] typically 0.01-0.1 (DualSPHysics dam breaks use 0.01-0.02). No units
+/// beyond those of the velocity; a numerical, not a physical, viscosity: its effective
+/// kinematic viscosity is about alpha h c0 / 8 in 2D.
+/// Reference: Monaghan, Annu. Rev. Astron. Astrophys. 30 (1992) 543.
+struct ArtificialViscosityMonaghan1992 {
+    static constexpr const char* name = "artificial";
+    real alpha, h, eta2;
+
+    void apply(const Pair& q, Acc& a) const {
+        const real vr = q.dvx * q.dx + q.dvy * q.dy;
+        if (vr >= 0)
+            return;
+        const real mu = h * vr / (q.r2 + eta2);
+        const real pi_ij = -alpha * 0.5 * (q.c_i + q.c_j) * mu / (0.5 * (q.rho_i + q.rho_j));
+        const real s = -q.m_j * pi_ij * q.F;
+        a.ax += s * q.dx;
+        a.ay += s * q.dy;
+    }
+};
+
+/// Morris, Fox & Zhu (1997) laminar viscosity, method.md eq. 4 term 3:
+///   Dv_i/Dt += sum_j m_j 4 nu_ij (r_ij . grad_i W_ij) / ((rho_i + rho_j)(r_ij^2 + eta^2)) v_ij
+/// with nu_ij the arithmetic mean of the two kinematic viscosities [m^2/s] (the same
+/// value for one phase; the rheology issue brings harmonic pair means).
+/// Valid for any nu; the viscous time-step limit dt_nu = 0.125 h^2 / nu_max applies.
+/// Reference: Morris, Fox & Zhu, J. Comput. Phys. 136 (1997) 214.
+struct ViscosityMorris1997 {
+    static constexpr const char* name = "laminar";
+    real eta2;
+
+    void apply(const Pair& q, Acc& a) const {
+        const real nu_ij = 0.5 * (q.nu_i + q.nu_j);
+        // r_ij . grad_i W_ij = F r^2
+        const real s = q.m_j * 4 * nu_ij * q.F * q.r2 / ((q.rho_i + q.rho_j) * (q.r2 + eta2));
+        a.ax += s * q.dvx;
+        a.ay += s * q.dvy;
+    }
+};
+
+} // namespace sedisph

@@ -1,0 +1,50 @@
+// Particle data as structure of arrays: one contiguous array per quantity, so the
+// neighbour loop streams through memory and the compiler can vectorise it.
+// Fluid and wall particles live in one set, told apart by `kind`.
+#pragma once
+
+#include "types.hpp"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace sedisph {
+
+enum class Kind : std::uint8_t { fluid = 0, wall = 1 };
+
+struct Particles {
+    // State at time level n (what is written to disk).
+    std::vector<real> x, y;   // position [m]
+    std::vector<real> vx, vy; // velocity [m/s]
+    std::vector<real> rho;    // density [kg/m^3]
+    std::vector<real> p;      // pressure [Pa]
+    std::vector<real> m;      // mass [kg] (2D: per unit depth, kg/m)
+    std::vector<Kind> kind;
+    std::vector<std::uint8_t> phase; // index into SceneSpec::phases
+    std::vector<std::uint32_t> id;   // stable through reordering and removal
+
+    // Wall data (meaningful for kind == wall only).
+    std::vector<real> nx, ny;         // unit normal, towards the fluid
+    std::vector<real> x_ref, y_ref;   // position at t = 0 (motions are offsets of it)
+    std::vector<real> eps_z;          // repulsive walls: depth factor eps(z), method §5
+    std::vector<std::int16_t> motion; // index into SceneSpec::motions, -1 fixed
+
+    std::size_t size() const { return x.size(); }
+
+    /// Apply a permutation: new[k] = old[order[k]], for k < order.size(). A shorter
+    /// order drops the particles it does not name (used to remove escaped particles).
+    void permute(std::span<const std::uint32_t> order);
+
+    void resize(std::size_t n);
+    void push_back_fluid(Vec2 r, real rho_i, real m_i, std::uint8_t phase_i);
+    void push_back_wall(Vec2 r, Vec2 n, real rho_i, real m_i, std::int16_t motion_i);
+
+    /// Bytes held per particle by these arrays (for the memory report).
+    static constexpr std::size_t bytes_per_particle() {
+        return 14 * sizeof(real) + sizeof(Kind) + sizeof(std::uint8_t) + sizeof(std::uint32_t) +
+               sizeof(std::int16_t);
+    }
+};
+
+} // namespace sedisph

@@ -1,0 +1,184 @@
+// The generic neighbour loop: Drho/Dt and Dv/Dt of every particle (method.md §2, eq.
+// 3-6), composed at compile time from small model types.
+//
+//   Dv_i/Dt = g - sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2) grad_i W_ij + viscous(i, j)
+//             + SPS(i, j) + wall force(i, j)
+//   Drho_i/Dt = sum_j m_j v_ij . grad_i W_ij              (ContinuityForm::density, eq. 3)
+//             = rho_i sum_j (m_j/rho_j) v_ij . grad_i W_ij (ContinuityForm::volume, eq. 6)
+//             + density diffusion (fluid-fluid, same phase)
+//
+// Gather only: particle i sums over its neighbours and writes its own slots, so there
+// are no atomics and the summation order is that of the cell grid (thread-independent).
+// Wall particles: `dynamic` walls take part as ordinary SPH neighbours (pressure from
+// their own density; velocity prescribed) and get a density rate from the fluid around
+// them; `repulsive` walls act only through RepulsiveWallMonaghanKos1999.
+#pragma once
+
+#include "kernels.hpp"
+#include "models/density_diffusion.hpp"
+#include "models/repulsive_wall.hpp"
+#include "models/sps.hpp"
+#include "models/viscosity.hpp"
+#include "parallel.hpp"
+#include "simulation.hpp"
+
+#include <type_traits>
+
+namespace sedisph {
+
+template <Kernel K, class Viscosity, bool Sps, class Diffusion, BoundaryKind Boundary,
+          ContinuityForm Continuity>
+struct RatesLoop {
+    static void run(const RateContext& ctx, const StateView& s, Rates& out) {
+        const Particles& P = *ctx.P;
+        const CellGrid& grid = *ctx.grid;
+        const SceneSpec& sc = *ctx.scene;
+        const std::size_t n = P.size();
+        const K kernel(ctx.h);
+        const real h = ctx.h, eta2 = ctx.eta2, support = ctx.support;
+        const std::span<const real> xs(s.x, n), ys(s.y, n);
+        const Vec2 gravity = sc.gravity;
+
+        Viscosity visc = make_viscosity(ctx);
+        Diffusion diff = make_diffusion(ctx);
+        const RepulsiveWallMonaghanKos1999 wall{2 * h, ctx.wall_spacing, sc.repulsive_k,
+                                                ctx.inv_2g_hswl};
+        SpsSmagorinsky sps{sc.sps_cs, sc.sps_ci, sc.dx};
+
+        if constexpr (Sps) {
+            // Pass 1: strain rate and tau/rho^2 of each fluid particle.
+            parallel_for_each(n, [&](std::size_t i) {
+                out.txx[i] = out.txy[i] = out.tyy[i] = 0;
+                if (P.kind[i] != Kind::fluid)
+                    return;
+                real dudx = 0, dudy = 0, dvdx = 0, dvdy = 0;
+                grid.for_each_neighbor(i, xs, ys, support,
+                                       [&](std::size_t j, real dx, real dy, real r2) {
+                                           if constexpr (Boundary == BoundaryKind::repulsive)
+                                               if (P.kind[j] == Kind::wall)
+                                                   return;
+                                           const real F = kernel.grad_factor(std::sqrt(r2));
+                                           const real vol = P.m[j] / s.rho[j];
+                                           const real du = s.vx[j] - s.vx[i];
+                                           const real dv = s.vy[j] - s.vy[i];
+                                           dudx += vol * du * F * dx;
+                                           dudy += vol * du * F * dy;
+                                           dvdx += vol * dv * F * dx;
+                                           dvdy += vol * dv * F * dy;
+                                       });
+                sps.stress_over_rho2(dudx, 0.5 * (dudy + dvdx), dvdy, s.rho[i], out.txx[i],
+                                     out.txy[i], out.tyy[i]);
+            });
+        }
+
+        const bool dynamic = Boundary == BoundaryKind::dynamic;
+        const auto sorted = grid.sorted();
+        const std::size_t n_inside = grid.inside();
+        // Loop in cell order, for locality; each i still writes only its own slot.
+        parallel_for_each(n, [&](std::size_t k) {
+            const std::size_t i = sorted[k];
+            Acc acc;
+            out.max_mu[i] = 0;
+            out.neighbours[i] = 0;
+            const bool fluid_i = P.kind[i] == Kind::fluid;
+            if (!fluid_i && !dynamic) {
+                out.ax[i] = out.ay[i] = out.drho[i] = 0;
+                return;
+            }
+            if (k >= n_inside) { // outside the domain: removed at the next step
+                out.ax[i] = out.ay[i] = out.drho[i] = 0;
+                return;
+            }
+            const PhaseConstants& ph_i = ctx.phases[P.phase[i]];
+            const real rho_i = s.rho[i], p_i = s.p[i];
+            const real pr_i = p_i / (rho_i * rho_i);
+            const real vx_i = s.vx[i], vy_i = s.vy[i], y_i = s.y[i];
+            const real a_coef = 0.01 * ph_i.c0 * ph_i.c0 / h;
+            real max_mu = 0;
+            unsigned count = 0;
+            grid.for_each_neighbor(i, xs, ys, support,
+                                   [&](std::size_t j, real dx, real dy, real r2) {
+                                       ++count;
+                                       const bool wall_j = P.kind[j] == Kind::wall;
+                                       Pair q;
+                                       q.dx = dx;
+                                       q.dy = dy;
+                                       q.r2 = r2;
+                                       q.dvx = vx_i - s.vx[j];
+                                       q.dvy = vy_i - s.vy[j];
+                                       const real vr = q.dvx * dx + q.dvy * dy;
+                                       const real mu = h * vr / (r2 + eta2);
+                                       max_mu = std::max(max_mu, std::abs(mu));
+                                       if constexpr (Boundary == BoundaryKind::repulsive) {
+                                           if (wall_j) {
+                                               wall.apply(q, acc, P.nx[j], P.ny[j], P.eps_z[j],
+                                                          s.vx[j], s.vy[j], ph_i.c0, a_coef);
+                                               return;
+                                           }
+                                       } else {
+                                           // A dynamic wall particle only needs its density rate
+                                           // from fluid.
+                                           if (!fluid_i && wall_j)
+                                               return;
+                                       }
+                                       q.F = kernel.grad_factor(std::sqrt(r2));
+                                       q.m_j = P.m[j];
+                                       q.rho_i = rho_i;
+                                       q.rho_j = s.rho[j];
+                                       const real vdotg = q.F * vr; // v_ij . grad_i W_ij
+                                       if constexpr (Continuity == ContinuityForm::density)
+                                           acc.drho += q.m_j * vdotg;
+                                       else
+                                           acc.drho += rho_i * (q.m_j / q.rho_j) * vdotg;
+                                       if (!fluid_i)
+                                           return;
+                                       const PhaseConstants& ph_j = ctx.phases[P.phase[j]];
+                                       const real pij = pr_i + s.p[j] / (q.rho_j * q.rho_j);
+                                       acc.ax -= q.m_j * pij * q.F * dx;
+                                       acc.ay -= q.m_j * pij * q.F * dy;
+                                       q.c_i = ph_i.c0;
+                                       q.c_j = ph_j.c0;
+                                       q.nu_i = ph_i.nu;
+                                       q.nu_j = ph_j.nu;
+                                       q.yi = y_i;
+                                       q.yj = s.y[j];
+                                       visc.apply(q, acc);
+                                       if constexpr (Sps) {
+                                           const real sxx = out.txx[i] + out.txx[j];
+                                           const real sxy = out.txy[i] + out.txy[j];
+                                           const real syy = out.tyy[i] + out.tyy[j];
+                                           acc.ax += q.m_j * (sxx * q.F * dx + sxy * q.F * dy);
+                                           acc.ay += q.m_j * (sxy * q.F * dx + syy * q.F * dy);
+                                       }
+                                       if constexpr (Diffusion::active)
+                                           if (!wall_j && P.phase[i] == P.phase[j])
+                                               diff.apply(q, acc, ph_i);
+                                   });
+            out.ax[i] = fluid_i ? acc.ax + gravity.x : 0;
+            out.ay[i] = fluid_i ? acc.ay + gravity.y : 0;
+            out.drho[i] = acc.drho;
+            out.max_mu[i] = max_mu;
+            out.neighbours[i] = static_cast<std::uint16_t>(std::min(count, 65535u));
+        });
+    }
+
+    static Viscosity make_viscosity(const RateContext& ctx) {
+        if constexpr (std::is_same_v<Viscosity, ArtificialViscosityMonaghan1992>)
+            return {ctx.scene->alpha, ctx.h, ctx.eta2};
+        else if constexpr (std::is_same_v<Viscosity, ViscosityMorris1997>)
+            return {ctx.eta2};
+        else
+            return {};
+    }
+
+    static Diffusion make_diffusion(const RateContext& ctx) {
+        if constexpr (std::is_same_v<Diffusion, DensityDiffusionMolteni2009>)
+            return {ctx.scene->delta * ctx.h, ctx.eta2};
+        else if constexpr (std::is_same_v<Diffusion, DensityDiffusionFourtakas2019>)
+            return {ctx.scene->delta * ctx.h, ctx.eta2, std::abs(ctx.scene->gravity.y)};
+        else
+            return {};
+    }
+};
+
+} // namespace sedisph

@@ -1,0 +1,82 @@
+// Scene enums -> one compiled RatesLoop instantiation. Each choice is turned into a type
+// by exactly one `with_*` function below; adding a model means adding it to its table in
+// registry.hpp and one branch here.
+#include "registry.hpp"
+
+#include "rates.hpp"
+
+namespace sedisph {
+
+namespace {
+
+template <class T> struct Tag { using type = T; };
+template <auto V> struct Value { static constexpr auto value = V; };
+
+template <class F> auto with_kernel(KernelKind k, F&& f) {
+    switch (k) {
+    case KernelKind::cubic_spline:
+        return f(Tag<CubicSpline>{});
+    case KernelKind::wendland_c2:
+        break;
+    }
+    return f(Tag<WendlandC2>{});
+}
+
+/// Viscosity choice -> (pair model, SPS on/off).
+template <class F> auto with_viscosity(ViscosityKind v, F&& f) {
+    switch (v) {
+    case ViscosityKind::none:
+        return f(Tag<NoViscosity>{}, Value<false>{});
+    case ViscosityKind::laminar:
+        return f(Tag<ViscosityMorris1997>{}, Value<false>{});
+    case ViscosityKind::laminar_sps:
+        return f(Tag<ViscosityMorris1997>{}, Value<true>{});
+    case ViscosityKind::artificial:
+        break;
+    }
+    return f(Tag<ArtificialViscosityMonaghan1992>{}, Value<false>{});
+}
+
+template <class F> auto with_diffusion(DensityDiffusionKind d, F&& f) {
+    switch (d) {
+    case DensityDiffusionKind::none:
+        return f(Tag<NoDensityDiffusion>{});
+    case DensityDiffusionKind::molteni_colagrossi2009:
+        return f(Tag<DensityDiffusionMolteni2009>{});
+    case DensityDiffusionKind::fourtakas2019:
+        break;
+    }
+    return f(Tag<DensityDiffusionFourtakas2019>{});
+}
+
+template <class F> auto with_boundary(BoundaryKind b, F&& f) {
+    if (b == BoundaryKind::repulsive)
+        return f(Value<BoundaryKind::repulsive>{});
+    return f(Value<BoundaryKind::dynamic>{});
+}
+
+template <class F> auto with_continuity(ContinuityForm c, F&& f) {
+    if (c == ContinuityForm::volume)
+        return f(Value<ContinuityForm::volume>{});
+    return f(Value<ContinuityForm::density>{});
+}
+
+} // namespace
+
+RatesFunction make_rates_function(const SceneSpec& s) {
+    return with_kernel(s.kernel, [&](auto k) {
+        return with_viscosity(s.viscosity, [&](auto v, auto sps) {
+            return with_diffusion(s.density_diffusion, [&](auto d) {
+                return with_boundary(s.boundary, [&](auto b) {
+                    return with_continuity(s.continuity, [&](auto c) -> RatesFunction {
+                        return &RatesLoop<typename decltype(k)::type, typename decltype(v)::type,
+                                          decltype(sps)::value, typename decltype(d)::type,
+                                          decltype(b)::value, decltype(c)::value>::run;
+                    });
+                });
+            });
+        });
+    });
+}
+
+} // namespace sedisph

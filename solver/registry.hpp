@@ -1,0 +1,86 @@
+// The one place where names in a scene file meet the solver's models.
+//
+// Each table lists the valid names of one model kind, in the order `--help` and error
+// messages show them, with a one-line description. The reader (io/scene_reader) parses
+// names through these tables only, so an unknown name is answered with this list.
+// `make_solver` (registry.cpp) turns the chosen enums into one compiled combination
+// of model types.
+#pragma once
+
+#include "scene.hpp"
+
+#include <array>
+#include <optional>
+#include <string_view>
+
+namespace sedisph {
+
+template <class E> struct NameEntry {
+    std::string_view name;
+    E value;
+    std::string_view description;
+};
+
+inline constexpr std::array kernel_names{
+    NameEntry<KernelKind>{"wendland_c2", KernelKind::wendland_c2,
+                          "Wendland C2 ('quintic'), support 2h; default"},
+    NameEntry<KernelKind>{"cubic_spline", KernelKind::cubic_spline,
+                          "Monaghan-Lattanzio cubic B-spline, support 2h"},
+};
+
+inline constexpr std::array continuity_names{
+    NameEntry<ContinuityForm>{"density", ContinuityForm::density,
+                              "sum m_j v_ij . grad W (method eq. 3); default"},
+    NameEntry<ContinuityForm>{"volume", ContinuityForm::volume,
+                              "rho_i sum (m_j/rho_j) v_ij . grad W (method eq. 6)"},
+};
+
+inline constexpr std::array density_diffusion_names{
+    NameEntry<DensityDiffusionKind>{"fourtakas2019", DensityDiffusionKind::fourtakas2019,
+                                    "delta-SPH with the hydrostatic part removed; default"},
+    NameEntry<DensityDiffusionKind>{"molteni_colagrossi2009",
+                                    DensityDiffusionKind::molteni_colagrossi2009,
+                                    "delta-SPH of Molteni & Colagrossi (2009)"},
+    NameEntry<DensityDiffusionKind>{"none", DensityDiffusionKind::none, "no density diffusion"},
+};
+
+inline constexpr std::array viscosity_names{
+    NameEntry<ViscosityKind>{"artificial", ViscosityKind::artificial,
+                             "Monaghan (1992) artificial viscosity, coefficient alpha; default"},
+    NameEntry<ViscosityKind>{"laminar", ViscosityKind::laminar,
+                             "Morris et al. (1997) laminar viscosity with each phase's nu"},
+    NameEntry<ViscosityKind>{
+        "laminar_sps", ViscosityKind::laminar_sps,
+        "Morris laminar + SPS turbulence (Smagorinsky, Dalrymple & Rogers 2006)"},
+    NameEntry<ViscosityKind>{"none", ViscosityKind::none, "inviscid"},
+};
+
+inline constexpr std::array boundary_names{
+    NameEntry<BoundaryKind>{"dynamic", BoundaryKind::dynamic,
+                            "dynamic boundary particles (Crespo et al. 2007); default"},
+    NameEntry<BoundaryKind>{"repulsive", BoundaryKind::repulsive,
+                            "Monaghan & Kos (1999) repulsive wall particles, as in the paper"},
+};
+
+inline constexpr std::array motion_names{
+    NameEntry<MotionKind>{"linear", MotionKind::linear, "constant velocity between start and end"},
+    NameEntry<MotionKind>{"sinusoidal", MotionKind::sinusoidal,
+                          "displacement amplitude*sin(2 pi (t-start)/period)"},
+};
+
+template <class Table> auto lookup(const Table& table, std::string_view name) {
+    using E = decltype(table[0].value);
+    for (const auto& e : table)
+        if (e.name == name)
+            return std::optional<E>(e.value);
+    return std::optional<E>{};
+}
+
+template <class Table, class E> std::string_view name_of(const Table& table, E value) {
+    for (const auto& e : table)
+        if (e.value == value)
+            return e.name;
+    return "?";
+}
+
+} // namespace sedisph

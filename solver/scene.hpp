@@ -1,0 +1,108 @@
+// The scene as the solver sees it: plain C++ values in SI units, every default already
+// filled in and every contradiction already rejected by the reader (io/scene_reader).
+// No file format appears here; io/ turns TOML into this and back.
+#pragma once
+
+#include "types.hpp"
+
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace sedisph {
+
+enum class KernelKind { cubic_spline, wendland_c2 };
+enum class ContinuityForm { density, volume };
+enum class DensityDiffusionKind { none, molteni_colagrossi2009, fourtakas2019 };
+enum class ViscosityKind { none, artificial, laminar, laminar_sps };
+enum class BoundaryKind { repulsive, dynamic };
+enum class MotionKind { linear, sinusoidal };
+
+struct PhaseSpec {
+    std::string name;
+    real rho0 = 1000; // reference density [kg/m^3]
+    real c0 = 0;      // speed of sound [m/s]
+    real nu = 1.0e-6; // kinematic viscosity of the laminar term [m^2/s]
+    real gamma = 7;   // Tait exponent
+};
+
+/// A region filled with particles of one phase on a square lattice of spacing dx.
+struct FluidRegion {
+    std::vector<Vec2> polygon; // closed, anticlockwise or clockwise; a box is 4 corners
+    std::string phase;
+    int phase_index = 0;
+    std::string label; // where it came from, for messages ("fluid[0]")
+};
+
+/// A wall: a polyline of boundary particles. The fluid side is on the left of the
+/// direction of travel (anticlockwise around a tank), unless flip_normal.
+struct WallSpec {
+    std::vector<Vec2> points;
+    bool flip_normal = false;
+    std::string motion; // empty: fixed
+    int motion_index = -1;
+    std::string label;
+};
+
+/// Prescribed motion of a wall. linear: velocity v between start and end, at rest
+/// otherwise. sinusoidal: displacement amplitude * sin(2 pi (t - start) / period)
+/// between start and end.
+struct MotionSpec {
+    std::string name;
+    MotionKind kind = MotionKind::linear;
+    Vec2 velocity{};  // linear [m/s]
+    Vec2 amplitude{}; // sinusoidal [m]
+    real period = 1;  // sinusoidal [s]
+    real start = 0;
+    real end = std::numeric_limits<real>::infinity();
+};
+
+struct SceneSpec {
+    std::string name = "scene";
+    std::string description;
+
+    // [domain]: particles leaving this box are removed (and counted).
+    Vec2 domain_min{}, domain_max{};
+
+    // [discretisation]
+    real dx = 0;
+    real h_over_dx = 1.3;
+    KernelKind kernel = KernelKind::wendland_c2;
+
+    // [time]
+    real end_time = 0;
+    real output_interval = 0;
+    real cfl = 0.2;
+    real dt_min = 1e-9;    // a step below this is a fault
+    real log_interval = 0; // 0: log every output interval
+
+    // [physics]
+    Vec2 gravity{0, -9.81};
+    ContinuityForm continuity = ContinuityForm::density;
+    DensityDiffusionKind density_diffusion = DensityDiffusionKind::fourtakas2019;
+    real delta = 0.1; // density diffusion coefficient
+    ViscosityKind viscosity = ViscosityKind::artificial;
+    real alpha = 0.01; // artificial viscosity
+    real sps_cs = 0.12;
+    real sps_ci = 0.0066;
+
+    // [boundary]
+    BoundaryKind boundary = BoundaryKind::dynamic;
+    real wall_spacing = 0; // spacing of wall particles along a wall; 0: default for the type
+    int wall_layers = 0;   // dynamic walls: layers of particles; 0: enough to cover 2h
+    real still_water_level = std::numeric_limits<real>::quiet_NaN(); // repulsive: auto if NaN
+    real repulsive_k = 20; // velocity factor of eps(u_perp), SPHysics guide value
+
+    std::vector<PhaseSpec> phases;
+    std::vector<FluidRegion> fluids;
+    std::vector<WallSpec> walls;
+    std::vector<MotionSpec> motions;
+
+    // [output]
+    std::vector<std::string> fields; // names of the point arrays written in each frame
+    bool compress = true;
+
+    real h() const { return h_over_dx * dx; }
+};
+
+} // namespace sedisph

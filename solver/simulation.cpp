@@ -1,0 +1,332 @@
+#include "simulation.hpp"
+
+#include "eos.hpp"
+#include "kernels.hpp"
+#include "parallel.hpp"
+#include "registry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <sstream>
+
+namespace sedisph {
+
+const char* to_string(DtLimit l) {
+    switch (l) {
+    case DtLimit::force:
+        return "force";
+    case DtLimit::acoustic:
+        return "acoustic";
+    case DtLimit::viscous:
+        return "viscous";
+    case DtLimit::output:
+        return "output";
+    }
+    return "?";
+}
+
+void Rates::resize(std::size_t n) {
+    ax.resize(n);
+    ay.resize(n);
+    drho.resize(n);
+    max_mu.resize(n);
+    neighbours.resize(n);
+}
+
+Simulation::Simulation(SceneSpec scene)
+    : scene_(std::move(scene)), built_(build_particles(scene_)), P_(built_.particles) {
+    ctx_.P = &P_;
+    ctx_.grid = &grid_;
+    ctx_.scene = &scene_;
+    ctx_.h = scene_.h();
+    ctx_.eta2 = 0.01 * ctx_.h * ctx_.h;
+    ctx_.support = 2 * ctx_.h;
+    ctx_.wall_spacing = built_.wall_spacing;
+    const real g = std::abs(scene_.gravity.y);
+    ctx_.inv_2g_hswl = g > 0 ? 1 / (2 * g * built_.still_water_level) : 0;
+    for (const PhaseSpec& ph : scene_.phases) {
+        const TaitEos eos{ph.rho0, ph.c0, ph.gamma};
+        ctx_.phases.push_back({ph.rho0, ph.c0, 1 / eos.B(), 1 / ph.gamma, ph.nu});
+        eos_B_.push_back(eos.B());
+        eos_rho0_.push_back(ph.rho0);
+        nu_max_ = std::max(nu_max_, ph.nu);
+    }
+    grid_.reset(scene_.domain_min, scene_.domain_max, ctx_.support);
+    rates_fn_ = make_rates_function(scene_);
+    update_pressure(P_.rho.data(), P_.p.data());
+    place_walls(0, P_.x.data(), P_.y.data(), P_.vx.data(), P_.vy.data());
+}
+
+std::size_t Simulation::fluid_count() const {
+    return parallel_reduce_det(
+        P_.size(), std::size_t{0},
+        [&](std::size_t i) -> std::size_t { return P_.kind[i] == Kind::fluid ? 1 : 0; },
+        std::plus<>{});
+}
+
+std::vector<std::string> Simulation::active_terms() const {
+    std::vector<std::string> t{
+        "pressure_gradient",
+        std::string("continuity_") + std::string(name_of(continuity_names, scene_.continuity)),
+        std::string("kernel_") + std::string(name_of(kernel_names, scene_.kernel)),
+        std::string("boundary_") + std::string(name_of(boundary_names, scene_.boundary))};
+    if (scene_.gravity.x != 0 || scene_.gravity.y != 0)
+        t.emplace_back("gravity");
+    if (scene_.viscosity == ViscosityKind::artificial)
+        t.emplace_back("artificial_viscosity");
+    if (scene_.viscosity == ViscosityKind::laminar ||
+        scene_.viscosity == ViscosityKind::laminar_sps)
+        t.emplace_back("laminar_viscosity");
+    if (scene_.viscosity == ViscosityKind::laminar_sps)
+        t.emplace_back("sps_turbulence");
+    if (scene_.density_diffusion != DensityDiffusionKind::none)
+        t.emplace_back("density_diffusion_" +
+                       std::string(name_of(density_diffusion_names, scene_.density_diffusion)));
+    if (!scene_.motions.empty())
+        t.emplace_back("moving_walls");
+    return t;
+}
+
+void Simulation::update_pressure(const real* rho, real* p) const {
+    parallel_for_each(P_.size(), [&](std::size_t i) {
+        const std::uint8_t ph = P_.phase[i];
+        if (P_.kind[i] == Kind::wall && scene_.boundary == BoundaryKind::repulsive) {
+            p[i] = 0;
+            return;
+        }
+        const real r = rho[i] / eos_rho0_[ph];
+        const real r2 = r * r, r3 = r2 * r;
+        p[i] = scene_.phases[ph].gamma == 7
+                   ? eos_B_[ph] * (r3 * r3 * r - 1)
+                   : eos_B_[ph] * (std::pow(r, scene_.phases[ph].gamma) - 1);
+    });
+}
+
+void Simulation::place_walls(real t, real* x, real* y, real* vx, real* vy) const {
+    if (scene_.motions.empty())
+        return;
+    // Offset and velocity of each motion at time t.
+    std::vector<Vec2> off(scene_.motions.size()), vel(scene_.motions.size());
+    for (std::size_t k = 0; k < scene_.motions.size(); ++k) {
+        const MotionSpec& mo = scene_.motions[k];
+        const real te = std::clamp(t, mo.start, mo.end);
+        const bool moving = t > mo.start && t < mo.end;
+        if (mo.kind == MotionKind::linear) {
+            off[k] = (te - mo.start) * mo.velocity;
+            vel[k] = moving ? mo.velocity : Vec2{};
+        } else {
+            const real w = 2 * pi / mo.period;
+            off[k] = std::sin(w * (te - mo.start)) * mo.amplitude;
+            vel[k] = moving ? (w * std::cos(w * (te - mo.start))) * mo.amplitude : Vec2{};
+        }
+    }
+    parallel_for_each(P_.size(), [&](std::size_t i) {
+        const int k = P_.motion[i];
+        if (P_.kind[i] != Kind::wall || k < 0)
+            return;
+        x[i] = P_.x_ref[i] + off[static_cast<std::size_t>(k)].x;
+        y[i] = P_.y_ref[i] + off[static_cast<std::size_t>(k)].y;
+        vx[i] = vel[static_cast<std::size_t>(k)].x;
+        vy[i] = vel[static_cast<std::size_t>(k)].y;
+    });
+}
+
+void Simulation::prepare_neighbours(const real* x, const real* y, bool reorder) {
+    const std::size_t n = P_.size();
+    grid_.build(std::span<const real>(x, n), std::span<const real>(y, n));
+    if (!reorder)
+        return;
+    // Physically sort the particle arrays by cell (locality for the neighbour loop) and
+    // drop the particles that left the domain.
+    const std::size_t keep = grid_.inside();
+    removed_ += n - keep;
+    const auto order = grid_.sorted().subspan(0, keep);
+    bool identity = keep == n;
+    for (std::size_t k = 0; identity && k < keep; ++k)
+        identity = order[k] == k;
+    if (identity)
+        return;
+    std::vector<std::uint32_t> ord(order.begin(), order.end());
+    P_.permute(ord);
+    grid_.build(P_.x, P_.y);
+}
+
+void Simulation::evaluate(const StateView& s) {
+    rates_fn_(ctx_, s, rates_);
+}
+
+real Simulation::stable_dt(DtLimit& limit) const {
+    const real h = ctx_.h;
+    struct MinPair {
+        real f, cv;
+    };
+    const MinPair m = parallel_reduce_det(
+        P_.size(),
+        MinPair{std::numeric_limits<real>::infinity(), std::numeric_limits<real>::infinity()},
+        [&](std::size_t i) {
+            if (P_.kind[i] != Kind::fluid)
+                return MinPair{std::numeric_limits<real>::infinity(),
+                               std::numeric_limits<real>::infinity()};
+            const real a = std::hypot(rates_.ax[i], rates_.ay[i]);
+            const real c0 = scene_.phases[P_.phase[i]].c0;
+            return MinPair{a > 0 ? std::sqrt(h / a) : std::numeric_limits<real>::infinity(),
+                           h / (c0 + rates_.max_mu[i])};
+        },
+        [](MinPair a, MinPair b) {
+            return MinPair{std::min(a.f, b.f), std::min(a.cv, b.cv)};
+        });
+    real dt = scene_.cfl * std::min(m.f, m.cv);
+    limit = m.f < m.cv ? DtLimit::force : DtLimit::acoustic;
+    const bool laminar = scene_.viscosity == ViscosityKind::laminar ||
+                         scene_.viscosity == ViscosityKind::laminar_sps;
+    if (laminar && nu_max_ > 0) {
+        const real dt_nu = 0.125 * h * h / nu_max_;
+        if (dt_nu < dt) {
+            dt = dt_nu;
+            limit = DtLimit::viscous;
+        }
+    }
+    return dt;
+}
+
+void Simulation::step(real max_dt) {
+    const std::size_t n0 = P_.size();
+    prepare_neighbours(P_.x.data(), P_.y.data(), true);
+    const std::size_t n = P_.size();
+    if (n != n0 || rates_.ax.size() != n) {
+        rates_.resize(n);
+        if (scene_.viscosity == ViscosityKind::laminar_sps) {
+            rates_.txx.resize(n);
+            rates_.txy.resize(n);
+            rates_.tyy.resize(n);
+        }
+        for (auto* a : {&xh_, &yh_, &vxh_, &vyh_, &rhoh_, &ph_})
+            a->resize(n);
+    }
+
+    // Forces of state n, then the step they allow.
+    evaluate({P_.x.data(), P_.y.data(), P_.vx.data(), P_.vy.data(), P_.rho.data(), P_.p.data()});
+    {
+        const auto nb = parallel_reduce_det(
+            n, std::size_t{0},
+            [&](std::size_t i) -> std::size_t {
+                return P_.kind[i] == Kind::fluid ? rates_.neighbours[i] : 0;
+            },
+            std::plus<>{});
+        const std::size_t nf = fluid_count();
+        mean_neighbours_ = nf ? static_cast<double>(nb) / static_cast<double>(nf) : 0;
+    }
+    DtLimit lim;
+    real dt = stable_dt(lim);
+    if (max_dt < dt) {
+        dt = max_dt;
+        lim = DtLimit::output;
+    }
+    if (!(dt >= scene_.dt_min)) {
+        std::ostringstream o;
+        o << "time step " << dt << " s fell below the floor dt_min = " << scene_.dt_min
+          << " s at t = " << t_ << " s (limit: " << to_string(lim)
+          << "); the flow has become violent or unstable";
+        throw SimulationFault(o.str());
+    }
+    dt_ = dt;
+    limit_ = lim;
+    const real half = 0.5 * dt;
+    const bool dynamic = scene_.boundary == BoundaryKind::dynamic;
+
+    // Predictor (eq. 22).
+    parallel_for_each(n, [&](std::size_t i) {
+        if (P_.kind[i] == Kind::fluid) {
+            xh_[i] = P_.x[i] + half * P_.vx[i];
+            yh_[i] = P_.y[i] + half * P_.vy[i];
+            vxh_[i] = P_.vx[i] + half * rates_.ax[i];
+            vyh_[i] = P_.vy[i] + half * rates_.ay[i];
+            rhoh_[i] = P_.rho[i] + half * rates_.drho[i];
+        } else {
+            xh_[i] = P_.x[i];
+            yh_[i] = P_.y[i];
+            vxh_[i] = P_.vx[i];
+            vyh_[i] = P_.vy[i];
+            rhoh_[i] = dynamic ? std::max(P_.rho[i] + half * rates_.drho[i], eos_rho0_[P_.phase[i]])
+                               : P_.rho[i];
+        }
+    });
+    place_walls(t_ + half, xh_.data(), yh_.data(), vxh_.data(), vyh_.data());
+    update_pressure(rhoh_.data(), ph_.data());
+
+    // Forces of the half-step state.
+    prepare_neighbours(xh_.data(), yh_.data(), false);
+    evaluate({xh_.data(), yh_.data(), vxh_.data(), vyh_.data(), rhoh_.data(), ph_.data()});
+
+    // Corrector (eq. 23).
+    parallel_for_each(n, [&](std::size_t i) {
+        const real eps = -(rates_.drho[i] / rhoh_[i]) * dt;
+        if (P_.kind[i] == Kind::fluid) {
+            P_.vx[i] = vxh_[i] + half * rates_.ax[i];
+            P_.vy[i] = vyh_[i] + half * rates_.ay[i];
+            P_.x[i] = xh_[i] + half * P_.vx[i];
+            P_.y[i] = yh_[i] + half * P_.vy[i];
+            P_.rho[i] = P_.rho[i] * (2 - eps) / (2 + eps);
+        } else if (dynamic) {
+            // Wall density is not let below rho0, so walls never pull fluid in
+            // (DualSPHysics does the same).
+            P_.rho[i] = std::max(P_.rho[i] * (2 - eps) / (2 + eps), eos_rho0_[P_.phase[i]]);
+        }
+    });
+    t_ += dt;
+    place_walls(t_, P_.x.data(), P_.y.data(), P_.vx.data(), P_.vy.data());
+    update_pressure(P_.rho.data(), P_.p.data());
+    ++steps_;
+}
+
+Diagnostics Simulation::diagnostics() const {
+    struct D {
+        real ke, vmax, mass, rmax, rmin;
+    };
+    const real inf = std::numeric_limits<real>::infinity();
+    const D d = parallel_reduce_det(
+        P_.size(), D{0, 0, 0, -inf, inf},
+        [&](std::size_t i) {
+            if (P_.kind[i] != Kind::fluid)
+                return D{0, 0, 0, -inf, inf};
+            const real v2 = P_.vx[i] * P_.vx[i] + P_.vy[i] * P_.vy[i];
+            const real r = P_.rho[i] / eos_rho0_[P_.phase[i]];
+            return D{0.5 * P_.m[i] * v2, std::sqrt(v2), P_.m[i], r, r};
+        },
+        [](D a, D b) {
+            return D{a.ke + b.ke, std::max(a.vmax, b.vmax), a.mass + b.mass,
+                     std::max(a.rmax, b.rmax), std::min(a.rmin, b.rmin)};
+        });
+    return {d.ke, d.vmax, d.mass, d.rmax, d.rmin};
+}
+
+std::optional<StateFault> Simulation::check_state() const {
+    // The first bad particle in index order (deterministic).
+    const std::size_t bad = parallel_reduce_det(
+        P_.size(), P_.size(),
+        [&](std::size_t i) -> std::size_t {
+            const bool ok = std::isfinite(P_.x[i]) && std::isfinite(P_.y[i]) &&
+                            std::isfinite(P_.vx[i]) && std::isfinite(P_.vy[i]) &&
+                            std::isfinite(P_.rho[i]) && std::isfinite(P_.p[i]) && P_.rho[i] > 0;
+            return ok ? P_.size() : i;
+        },
+        [](std::size_t a, std::size_t b) { return std::min(a, b); });
+    if (bad == P_.size())
+        return std::nullopt;
+    const std::size_t i = bad;
+    StateFault f{P_.id[i], "", 0, {P_.x[i], P_.y[i]}};
+    const std::pair<const char*, real> q[] = {{"x", P_.x[i]},           {"y", P_.y[i]},
+                                              {"velocity_x", P_.vx[i]}, {"velocity_y", P_.vy[i]},
+                                              {"density", P_.rho[i]},   {"pressure", P_.p[i]}};
+    for (auto [name, v] : q)
+        if (!std::isfinite(v) || (std::string(name) == "density" && v <= 0)) {
+            f.quantity = name;
+            f.value = v;
+            break;
+        }
+    return f;
+}
+
+} // namespace sedisph

@@ -1,0 +1,127 @@
+// The time loop of the weakly-compressible SPH solver: symplectic integration with a
+// variable step (method.md §7), over one particle set and one cell grid.
+//
+// The physics of a step is one compiled "rates" function, chosen once per run by
+// make_rates_function() in registry.cpp from the scene's kernel, viscosity, density
+// diffusion, boundary and continuity choices; nothing the scene does not declare is in it.
+#pragma once
+
+#include "builder.hpp"
+#include "cell_grid.hpp"
+#include "models/density_diffusion.hpp"
+#include "particles.hpp"
+#include "scene.hpp"
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sedisph {
+
+/// Which limit set the last time step (method.md §7).
+enum class DtLimit { force, acoustic, viscous, output };
+const char* to_string(DtLimit l);
+
+/// A fault that ends a run: what, where, which particle.
+struct SimulationFault : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+/// A view of one state (level n or n+1/2) for the rates function.
+struct StateView {
+    const real *x, *y, *vx, *vy, *rho, *p;
+};
+
+/// Everything the rates function reads besides the state.
+struct RateContext {
+    const Particles* P = nullptr; // mass, kind, phase, wall normals
+    const CellGrid* grid = nullptr;
+    const SceneSpec* scene = nullptr;
+    std::vector<PhaseConstants> phases;
+    real h = 0, eta2 = 0, support = 0;
+    real wall_spacing = 0;
+    real inv_2g_hswl = 0;
+};
+
+/// Outputs of one evaluation: accelerations, density rates, and per-particle terms of
+/// the time-step limits.
+struct Rates {
+    std::vector<real> ax, ay, drho;
+    std::vector<real> max_mu; // max_j |h v_ij.r_ij / (r^2 + eta^2)|
+    std::vector<std::uint16_t> neighbours;
+    // SPS scratch (tau / rho^2 per particle), only sized when SPS is on.
+    std::vector<real> txx, txy, tyy;
+    void resize(std::size_t n);
+};
+
+using RatesFunction = void (*)(const RateContext&, const StateView&, Rates&);
+/// The one compiled combination of models for this scene (registry.cpp).
+RatesFunction make_rates_function(const SceneSpec& scene);
+
+struct Diagnostics {
+    real kinetic_energy = 0;                           // sum m v^2 / 2 over fluid [J/m]
+    real max_speed = 0;                                // fluid [m/s]
+    real total_mass = 0;                               // fluid [kg/m]
+    real max_density_ratio = 0, min_density_ratio = 0; // rho/rho0 over fluid
+};
+
+struct StateFault {
+    std::uint32_t id;
+    std::string quantity;
+    real value;
+    Vec2 position;
+};
+
+class Simulation {
+  public:
+    explicit Simulation(SceneSpec scene);
+
+    /// Advance one step, no longer than max_dt (used to land on output times).
+    void step(real max_dt);
+
+    real time() const { return t_; }
+    long steps() const { return steps_; }
+    real last_dt() const { return dt_; }
+    DtLimit last_limit() const { return limit_; }
+    const Particles& particles() const { return P_; }
+    const SceneSpec& scene() const { return scene_; }
+    const BuiltScene& built() const { return built_; }
+    std::size_t removed() const { return removed_; }
+    std::size_t fluid_count() const;
+    /// Mean number of neighbours per fluid particle over the last evaluation.
+    double mean_neighbours() const { return mean_neighbours_; }
+    /// The physics terms active in this run, by name.
+    std::vector<std::string> active_terms() const;
+    static constexpr int force_evaluations_per_step = 2;
+
+    Diagnostics diagnostics() const;
+    /// First non-finite or out-of-range quantity, if any.
+    std::optional<StateFault> check_state() const;
+
+  private:
+    void prepare_neighbours(const real* x, const real* y, bool reorder);
+    void evaluate(const StateView& s);
+    void place_walls(real t, real* x, real* y, real* vx, real* vy) const;
+    void update_pressure(const real* rho, real* p) const;
+    real stable_dt(DtLimit& limit) const;
+
+    SceneSpec scene_;
+    BuiltScene built_;
+    Particles& P_;
+    CellGrid grid_;
+    RateContext ctx_;
+    Rates rates_;
+    RatesFunction rates_fn_;
+    // Half-step state.
+    std::vector<real> xh_, yh_, vxh_, vyh_, rhoh_, ph_;
+    std::vector<real> eos_B_, eos_rho0_; // per phase
+    real t_ = 0, dt_ = 0;
+    DtLimit limit_ = DtLimit::acoustic;
+    long steps_ = 0;
+    std::size_t removed_ = 0;
+    double mean_neighbours_ = 0;
+    real nu_max_ = 0;
+};
+
+} // namespace sedisph

@@ -1,0 +1,61 @@
+// Basic numeric types of the solver.
+//
+// `real` is the floating-point type of every particle array and of the force loop.
+// Double precision: the weakly-compressible density varies by about 1 %, and the
+// pressure B((rho/rho0)^7 - 1) amplifies density round-off by 7 B / rho0 = c0^2; in
+// single precision that leaves only ~3 significant digits of pressure on a deep tank.
+// (The single/double trade is measured in docs/performance.md.)
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+namespace sedisph {
+
+using real = double;
+
+struct Vec2 {
+    real x = 0;
+    real y = 0;
+
+    constexpr Vec2& operator+=(Vec2 o) {
+        x += o.x;
+        y += o.y;
+        return *this;
+    }
+    constexpr Vec2& operator-=(Vec2 o) {
+        x -= o.x;
+        y -= o.y;
+        return *this;
+    }
+    constexpr Vec2& operator*=(real s) {
+        x *= s;
+        y *= s;
+        return *this;
+    }
+    friend constexpr Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
+    friend constexpr Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
+    friend constexpr Vec2 operator-(Vec2 a) { return {-a.x, -a.y}; }
+    friend constexpr Vec2 operator*(real s, Vec2 a) { return {s * a.x, s * a.y}; }
+    friend constexpr Vec2 operator*(Vec2 a, real s) { return {s * a.x, s * a.y}; }
+    friend constexpr Vec2 operator/(Vec2 a, real s) { return {a.x / s, a.y / s}; }
+    friend constexpr bool operator==(Vec2 a, Vec2 b) = default;
+};
+
+constexpr real dot(Vec2 a, Vec2 b) {
+    return a.x * b.x + a.y * b.y;
+}
+constexpr real cross(Vec2 a, Vec2 b) {
+    return a.x * b.y - a.y * b.x;
+}
+inline real norm(Vec2 a) {
+    return std::sqrt(dot(a, a));
+}
+/// The vector turned a quarter turn anticlockwise: the left-hand normal of a direction.
+constexpr Vec2 left_normal(Vec2 t) {
+    return {-t.y, t.x};
+}
+
+constexpr real pi = 3.14159265358979323846;
+
+} // namespace sedisph
