@@ -1,10 +1,456 @@
 // sedisph-post: post-processing of run folders (reads RUN/run.pvd and its frames).
+// Exit codes: 0 success, 1 a compare tolerance was exceeded, 2 bad input (the message names
+// the file) or bad command line. See docs/postprocess.md.
+#include "commands.hpp"
+#include "csv.hpp"
+#include "metrics.hpp"
+#include "run_reader.hpp"
+
 #include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using namespace sedisph::post;
+
+namespace {
+
+std::vector<double> parse_list(const std::string& s, const std::string& what) {
+    std::vector<double> v;
+    std::stringstream in(s);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        char* end = nullptr;
+        const double d = std::strtod(item.c_str(), &end);
+        if (item.empty() || *end != '\0')
+            throw PostError(what + ": \"" + item + "\" is not a number (in \"" + s + "\")");
+        v.push_back(d);
+    }
+    if (v.empty())
+        throw PostError(what + ": empty list");
+    return v;
+}
+
+std::vector<std::array<double, 2>> parse_points(const std::string& s) {
+    std::vector<std::array<double, 2>> pts;
+    std::stringstream in(s);
+    std::string item;
+    while (std::getline(in, item, ';')) {
+        const auto v = parse_list(item, "--at");
+        if (v.size() != 2)
+            throw PostError("--at: each point is x,y (got \"" + item + "\")");
+        pts.push_back({v[0], v[1]});
+    }
+    if (pts.empty())
+        throw PostError("--at: no points");
+    return pts;
+}
+
+std::vector<std::string> split_names(const std::string& s) {
+    std::vector<std::string> v;
+    std::stringstream in(s);
+    std::string item;
+    while (std::getline(in, item, ','))
+        if (!item.empty())
+            v.push_back(item);
+    return v;
+}
+
+struct ScalingArgs {
+    std::string nondim;
+    double a = 0.05715, g = 9.81, scale_x = 0, scale_t = 0;
+    void add(CLI::App* c) {
+        c->add_option("--nondim", nondim,
+                      "Add dimensionless columns T, Z, H: martin-moyce (T = t sqrt(2g/a), "
+                      "Z = x/a, H = height/a)")
+            ->check(CLI::IsMember({"martin-moyce"}));
+        c->add_option("--a", a, "Length a of --nondim martin-moyce [m]")->capture_default_str();
+        c->add_option("--g", g, "Gravity of --nondim martin-moyce [m/s^2]")->capture_default_str();
+        c->add_option("--scale-x", scale_x, "Add T, Z, H columns with Z = x / scale-x [m]");
+        c->add_option("--scale-t", scale_t, "... and T = t / scale-t [s]");
+    }
+    Scaling get() const {
+        if (!nondim.empty())
+            return martin_moyce(a, g);
+        Scaling s;
+        if (scale_x > 0 || scale_t > 0) {
+            if (!(scale_x > 0 && scale_t > 0))
+                throw PostError("--scale-x and --scale-t must be given together, both > 0");
+            s.x_scale = scale_x;
+            s.t_scale = scale_t;
+            s.description = "T = t / " + fmt(scale_t) + " s, Z = x_front / " + fmt(scale_x) +
+                            " m, H = height / " + fmt(scale_x) + " m";
+        }
+        return s;
+    }
+};
+
+std::string json_number(double v) {
+    return std::isfinite(v) ? fmt(v) : "null";
+}
+
+fs::path figures_script() {
+    if (const char* env = std::getenv("SEDISPH_POST_FIGURES"))
+        return env;
+    return SEDISPH_POST_FIGURES_PY;
+}
+
+int run_python(const std::string& python, std::vector<std::string> args) {
+    const fs::path script = figures_script();
+    if (!fs::exists(script))
+        throw PostError(script.string() +
+                        ": the figure script is missing (set SEDISPH_POST_FIGURES)");
+    if (!fs::exists(python))
+        throw PostError(python + ": no such Python (use --python)");
+    args.insert(args.begin(), {python, script.string()});
+    std::vector<char*> argv;
+    for (auto& a : args)
+        argv.push_back(a.data());
+    argv.push_back(nullptr);
+    std::cout.flush();
+    const pid_t pid = fork();
+    if (pid < 0)
+        throw PostError("cannot start " + python);
+    if (pid == 0) {
+        execv(python.c_str(), argv.data());
+        _exit(127);
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (!WIFEXITED(status))
+        throw PostError(script.string() + " was killed");
+    const int rc = WEXITSTATUS(status);
+    if (rc == 127)
+        throw PostError("cannot run " + python);
+    return rc == 0 ? 0 : 2;
+}
+
+} // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"sedisph-post: extract lines, fields, probes and error metrics from SediSPH "
                  "run folders (docs/postprocess.md)"};
     app.require_subcommand(1);
-    CLI11_PARSE(app, argc, argv);
-    return 0;
+    app.fallthrough(); // -q is accepted after the subcommand too
+    app.footer("Exit codes: 0 ok, 1 compare tolerance exceeded, 2 bad input or command line.");
+    bool quiet = false;
+    app.add_flag("-q,--quiet", quiet, "No progress messages on standard error");
+    int exit_code = 0;
+
+    // ---- front
+    std::string run_dir, phase = "water", out;
+    FrontOptions fo;
+    double bed_y = std::nan(""), back_x = std::nan("");
+    ScalingArgs front_scaling;
+    auto* front = app.add_subcommand(
+        "front", "Front position at the bed and height at the back wall of a phase, per frame");
+    front->add_option("RUN", run_dir, "Run folder (holding run.pvd)")->required();
+    front->add_option("--phase", phase, "Phase name")->capture_default_str();
+    front->add_option("-o,--output", out, "Output CSV (default: standard output)");
+    front->add_option("--max-gap", fo.max_gap_dx, "Bridge dry gaps up to this many dx")
+        ->capture_default_str();
+    front->add_option("--bed-y", bed_y, "Bed level [m] (default: lowest particle - dx/2)");
+    front->add_option("--back-x", back_x, "Back wall x [m] (default: leftmost particle - dx/2)");
+    front_scaling.add(front);
+    front->footer("Example: sedisph-post front /tmp/post_mm --phase water --nondim martin-moyce "
+                  "--a 0.05715 -o front.csv");
+    auto fill_front = [&] {
+        fo.phase = phase;
+        fo.scaling = front_scaling.get();
+        if (!std::isnan(bed_y))
+            fo.bed_y = bed_y;
+        if (!std::isnan(back_x))
+            fo.back_x = back_x;
+    };
+    front->callback([&] {
+        fill_front();
+        write_table(out, front_table(open_run(run_dir), fo, !quiet));
+    });
+
+    // ---- compare
+    std::string reference, quantity, curve, xcol, ycol, rxcol, rycol, json, metric = "rmse";
+    double tolerance = std::nan("");
+    auto* compare = app.add_subcommand(
+        "compare", "Error metrics of a run curve against reference points (exit 1 if above "
+                   "--tolerance)");
+    compare->add_option("RUN", run_dir, "Run folder (with --quantity)");
+    compare->add_option("--reference", reference, "Reference CSV ('#' comments, header line)")
+        ->required();
+    compare->add_option("--quantity", quantity, "Compute the run curve: front or height")
+        ->check(CLI::IsMember({"front", "height"}));
+    compare->add_option("--curve", curve, "Or read the run curve from a CSV (e.g. from front)");
+    compare->add_option("--phase", phase, "Phase for --quantity")->capture_default_str();
+    compare->add_option("--x-column", xcol, "Run curve abscissa column");
+    compare->add_option("--y-column", ycol, "Run curve value column");
+    compare->add_option("--ref-x-column", rxcol, "Reference abscissa (default: first column)");
+    compare->add_option("--ref-y-column", rycol, "Reference value (default: second column)");
+    compare->add_option("--tolerance", tolerance, "Fail (exit 1) if the metric exceeds this");
+    compare->add_option("--metric", metric, "Metric checked by --tolerance")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"rmse", "max_abs", "mean_rel", "max_rel"}));
+    compare->add_option("--json", json, "Also write the metrics as JSON");
+    ScalingArgs compare_scaling;
+    compare_scaling.add(compare);
+    compare->footer(
+        "Example: sedisph-post compare /tmp/post_mm --quantity front --nondim martin-moyce "
+        "--reference cases/dambreak_martin_moyce/"
+        "damBreak_MartinMoyce1952_Table2_front_n2eq2_a2.25in.csv --json front_error.json");
+    compare->callback([&] {
+        if (curve.empty() == quantity.empty())
+            throw PostError("compare: give either RUN --quantity front|height or --curve FILE");
+        const Table ref = read_csv(reference);
+        auto col = [](const Table& t, const std::string& name, const fs::path& file) {
+            const int c = t.column(name);
+            if (c < 0) {
+                std::string known;
+                for (const auto& n : t.names)
+                    known += (known.empty() ? "" : ", ") + n;
+                throw PostError(file.string() + ": no column \"" + name + "\" (columns: " + known +
+                                ")");
+            }
+            return static_cast<std::size_t>(c);
+        };
+        if (ref.names.size() < 2 && (rxcol.empty() || rycol.empty()))
+            throw PostError(reference + ": needs at least two columns");
+        const std::string rx = rxcol.empty() ? ref.names[0] : rxcol;
+        const std::string ry = rycol.empty() ? ref.names[1] : rycol;
+        Table run_curve;
+        fs::path run_file;
+        std::string dx = "time_s", dy;
+        if (!curve.empty()) {
+            run_curve = read_csv(curve);
+            run_file = curve;
+            dx = run_curve.names[0];
+            dy = run_curve.names.size() > 1 ? run_curve.names[1] : run_curve.names[0];
+        } else {
+            if (run_dir.empty())
+                throw PostError("compare --quantity needs the RUN folder");
+            fill_front();
+            fo.scaling = compare_scaling.get();
+            run_curve = front_table(open_run(run_dir), fo, !quiet);
+            run_file = fs::path(run_dir) / "run.pvd";
+            dy = quantity == "front" ? "x_front_m" : "height_back_m";
+        }
+        // Default: the reference's column names if the run curve has them.
+        const std::string cx = !xcol.empty() ? xcol : run_curve.column(rx) >= 0 ? rx : dx;
+        const std::string cy = !ycol.empty() ? ycol : run_curve.column(ry) >= 0 ? ry : dy;
+        const Metrics m = compare_curves(run_curve.values(col(run_curve, cx, run_file)),
+                                         run_curve.values(col(run_curve, cy, run_file)),
+                                         ref.values(col(ref, rx, reference)),
+                                         ref.values(col(ref, ry, reference)));
+        if (m.n == 0)
+            throw PostError(reference + ": no reference point lies inside the run curve's " + cx +
+                            " range");
+        const double value = metric == "rmse"       ? m.rmse
+                             : metric == "max_abs"  ? m.max_abs
+                             : metric == "mean_rel" ? m.mean_rel
+                                                    : m.max_rel;
+        const bool checked = !std::isnan(tolerance);
+        const bool pass = !checked || value <= tolerance;
+        std::cout << "compare: run " << cy << "(" << cx << ") from " << run_file.string()
+                  << "\n         reference " << ry << "(" << rx << ") from " << reference << "\n"
+                  << "  points used     " << m.n << " (outside the run range: " << m.n_outside
+                  << ")\n"
+                  << "  rmse            " << fmt(m.rmse) << "\n"
+                  << "  max_abs         " << fmt(m.max_abs) << "\n"
+                  << "  mean_rel        " << fmt(m.mean_rel) << "\n"
+                  << "  max_rel         " << fmt(m.max_rel) << "\n"
+                  << "  peak run        " << fmt(m.run_peak_y) << " at " << fmt(m.run_peak_x)
+                  << "\n"
+                  << "  peak reference  " << fmt(m.ref_peak_y) << " at " << fmt(m.ref_peak_x)
+                  << "\n";
+        if (checked)
+            std::cout << "  " << metric << " " << fmt(value) << (pass ? " <= " : " > ")
+                      << "tolerance " << fmt(tolerance) << ": " << (pass ? "PASS" : "FAIL") << "\n";
+        if (!json.empty()) {
+            std::ostringstream j;
+            j << "{\n  \"run\": \"" << run_file.string() << "\",\n  \"reference\": \"" << reference
+              << "\",\n  \"run_columns\": [\"" << cx << "\", \"" << cy
+              << "\"],\n  \"reference_columns\": [\"" << rx << "\", \"" << ry << "\"],\n"
+              << "  \"n\": " << m.n << ",\n  \"n_outside\": " << m.n_outside << ",\n"
+              << "  \"rmse\": " << json_number(m.rmse) << ",\n"
+              << "  \"max_abs\": " << json_number(m.max_abs) << ",\n"
+              << "  \"mean_rel\": " << json_number(m.mean_rel) << ",\n"
+              << "  \"max_rel\": " << json_number(m.max_rel) << ",\n"
+              << "  \"run_peak\": {\"x\": " << json_number(m.run_peak_x)
+              << ", \"y\": " << json_number(m.run_peak_y) << "},\n"
+              << "  \"reference_peak\": {\"x\": " << json_number(m.ref_peak_x)
+              << ", \"y\": " << json_number(m.ref_peak_y) << "},\n"
+              << "  \"metric\": \"" << metric << "\",\n  \"tolerance\": " << json_number(tolerance)
+              << ",\n  \"pass\": " << (pass ? "true" : "false") << "\n}\n";
+            write_text_atomically(json, j.str());
+        }
+        if (!pass)
+            exit_code = 1;
+    });
+
+    // ---- surface and interface
+    std::string times_s, between;
+    bool all = false;
+    auto parse_times = [&] {
+        if (all || times_s.empty())
+            return std::vector<double>{};
+        return parse_list(times_s, "--times");
+    };
+    auto* surface = app.add_subcommand("surface", "Free-surface polylines of a phase");
+    surface->add_option("RUN", run_dir, "Run folder")->required();
+    surface->add_option("--phase", phase, "Phase name")->capture_default_str();
+    auto* st = surface->add_option("--times", times_s, "Times t1,t2,... [s] (nearest frames)");
+    surface->add_flag("--all", all, "Every frame")->excludes(st);
+    surface->add_option("-o,--output", out, "Output CSV")->required();
+    surface->footer("Example: sedisph-post surface /tmp/post_mm --phase water --times "
+                    "0.05,0.1 -o surface.csv");
+    surface->callback([&] {
+        if (!all && times_s.empty())
+            throw PostError("surface: give --times t1,t2,... or --all");
+        write_table(out, surface_table(open_run(run_dir), phase, parse_times(), !quiet));
+    });
+
+    auto* interface = app.add_subcommand("interface", "Polylines between two phases");
+    interface->add_option("RUN", run_dir, "Run folder")->required();
+    interface->add_option("--between", between, "Two phases A,B (e.g. sediment,water)")->required();
+    auto* it = interface->add_option("--times", times_s, "Times t1,t2,... [s]");
+    interface->add_flag("--all", all, "Every frame")->excludes(it);
+    interface->add_option("-o,--output", out, "Output CSV")->required();
+    interface->footer("Example: sedisph-post interface RUN --between sediment,water --all -o "
+                      "interface.csv");
+    interface->callback([&] {
+        const auto names = split_names(between);
+        if (names.size() != 2)
+            throw PostError("--between: give two phase names A,B");
+        if (!all && times_s.empty())
+            throw PostError("interface: give --times t1,t2,... or --all");
+        write_table(out,
+                    interface_table(open_run(run_dir), names[0], names[1], parse_times(), !quiet));
+    });
+
+    // ---- probe
+    std::string at, fields = "pressure,velocity", gauge;
+    auto* probe = app.add_subcommand("probe", "Time series at fixed points, or wave gauges");
+    probe->add_option("RUN", run_dir, "Run folder")->required();
+    auto* pa = probe->add_option("--at", at, "Points x,y;x,y;... [m]");
+    probe->add_option("--fields", fields, "pressure,velocity,density")->capture_default_str();
+    auto* pg = probe->add_option("--gauge", gauge, "Wave gauges at x1,x2,... [m]");
+    pa->excludes(pg);
+    probe->add_option("-o,--output", out, "Output CSV (default: standard output)");
+    probe->footer("Example: sedisph-post probe /tmp/post_mm --at \"0.2,0.005;0.05,0.01\" "
+                  "--fields pressure,velocity -o probes.csv\n"
+                  "         sedisph-post probe /tmp/post_mm --gauge 0.1,0.2 -o gauges.csv");
+    probe->callback([&] {
+        if (at.empty() == gauge.empty())
+            throw PostError("probe: give --at x,y;... or --gauge x,...");
+        const Run run = open_run(run_dir);
+        if (!at.empty())
+            write_table(out, probe_table(run, parse_points(at), split_names(fields), !quiet));
+        else
+            write_table(out, gauge_table(run, parse_list(gauge, "--gauge"), !quiet));
+    });
+
+    // ---- field
+    FieldOptions fdo;
+    std::string box;
+    auto* field =
+        app.add_subcommand("field", "Velocity, pressure, fractions on a grid (.vti+.csv)");
+    field->add_option("RUN", run_dir, "Run folder")->required();
+    field->add_option("--time", fdo.time, "Time [s] (nearest frame)")->required();
+    field->add_option("--grid", fdo.spacing, "Grid spacing [m]")->required();
+    field->add_option("--box", box, "x0,y0,x1,y1 [m] (default: all particles)");
+    field->add_option("-o,--output", out, "Output .vti (a .csv is written beside it)")->required();
+    field->footer("Example: sedisph-post field /tmp/post_mm --time 0.1 --grid 0.002 -o f.vti");
+    field->callback([&] {
+        if (!box.empty()) {
+            const auto b = parse_list(box, "--box");
+            if (b.size() != 4 || !(b[2] > b[0]) || !(b[3] > b[1]))
+                throw PostError("--box: give x0,y0,x1,y1 with x1 > x0 and y1 > y0");
+            fdo.box = std::array<double, 4>{b[0], b[1], b[2], b[3]};
+        }
+        write_field(open_run(run_dir), fdo, out);
+    });
+
+    // ---- figure
+    std::string python = "/usr/bin/python3", fig_curve, fig_ref;
+    double fig_time = std::nan("");
+    auto* figure = app.add_subcommand("figure", "PNG figures (Python + matplotlib)");
+    figure->require_subcommand(1);
+    figure->add_option("--python", python, "Python with numpy, matplotlib, vtk")
+        ->capture_default_str();
+    auto* ffront = figure->add_subcommand("front", "Run curve over reference points");
+    ffront->add_option("--curve", fig_curve, "Run curve CSV (from front)")->required();
+    ffront->add_option("--reference", fig_ref, "Reference CSV");
+    ffront->add_option("--x-column", xcol, "Curve abscissa (default: reference's or first)");
+    ffront->add_option("--y-column", ycol, "Curve value (default: reference's or second)");
+    ffront->add_option("-o,--output", out, "Output PNG")->required();
+    ffront->footer("Example: sedisph-post figure front --curve front.csv --reference "
+                   "cases/dambreak_martin_moyce/"
+                   "damBreak_MartinMoyce1952_Table2_front_n2eq2_a2.25in.csv -o front.png");
+    ffront->callback([&] {
+        read_csv(fig_curve);
+        std::vector<std::string> a{"front", "--curve", fig_curve, "-o", out};
+        if (!fig_ref.empty()) {
+            read_csv(fig_ref);
+            a.insert(a.end(), {"--reference", fig_ref});
+        }
+        if (!xcol.empty())
+            a.insert(a.end(), {"--x-column", xcol});
+        if (!ycol.empty())
+            a.insert(a.end(), {"--y-column", ycol});
+        exit_code = run_python(python, a);
+    });
+    auto* fsurf = figure->add_subcommand("surface", "Surface polylines (from surface/interface)");
+    fsurf->add_option("--curve", fig_curve, "Polyline CSV (time_s,line,x_m,y_m)")->required();
+    fsurf->add_option("--reference", fig_ref, "Reference points CSV (x, y columns)");
+    fsurf->add_option("-o,--output", out, "Output PNG")->required();
+    fsurf->footer("Example: sedisph-post figure surface --curve surface.csv -o surface.png");
+    fsurf->callback([&] {
+        read_csv(fig_curve);
+        std::vector<std::string> a{"surface", "--curve", fig_curve, "-o", out};
+        if (!fig_ref.empty()) {
+            read_csv(fig_ref);
+            a.insert(a.end(), {"--reference", fig_ref});
+        }
+        exit_code = run_python(python, a);
+    });
+    auto* fsnap = figure->add_subcommand("snapshot", "Particles coloured by velocity magnitude");
+    fsnap->add_option("RUN", run_dir, "Run folder")->required();
+    fsnap->add_option("--time", fig_time, "Time [s] (nearest frame; default: last)");
+    fsnap->add_option("-o,--output", out, "Output PNG")->required();
+    fsnap->footer("Example: sedisph-post figure snapshot /tmp/post_mm --time 0.1 -o snap.png");
+    fsnap->callback([&] {
+        const Run run = open_run(run_dir);
+        const std::size_t k =
+            std::isnan(fig_time) ? run.frames.size() - 1 : nearest_frame(run, fig_time);
+        const Frame f = read_frame(run.frames[k].file); // validates before Python sees it
+        exit_code = run_python(python, {"snapshot", "--frame", f.file.string(), "-o", out});
+    });
+
+    // ---- paraview
+    auto* paraview = app.add_subcommand("paraview", "Write RUN/view.py, a ParaView script");
+    paraview->add_option("RUN", run_dir, "Run folder")->required();
+    paraview->footer("Example: sedisph-post paraview /tmp/post_mm && pvbatch /tmp/post_mm/view.py "
+                     "--screenshot view.png");
+    paraview->callback([&] {
+        const Run run = open_run(run_dir);
+        const fs::path file = run.dir / "view.py";
+        write_text_atomically(file, paraview_script(run));
+        std::cout << "wrote " << file.string() << "\n  paraview --script=" << file.string()
+                  << "\n  pvbatch " << file.string() << " --screenshot out.png [--time T]\n";
+    });
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e) == 0 ? 0 : 2;
+    } catch (const PostError& e) {
+        std::cerr << "sedisph-post: error: " << e.what() << std::endl;
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "sedisph-post: error: " << e.what() << std::endl;
+        return 2;
+    }
+    return exit_code;
 }

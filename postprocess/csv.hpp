@@ -1,0 +1,46 @@
+// Plain CSV tables with the project's convention: any number of '#' comment lines (what each
+// column is and its units), then one header line of column names, then numeric rows.
+// Numbers are written with 10 significant digits; "nan" marks a missing value.
+//
+// Output files are written whole or not at all: to a temporary name beside the target, then
+// renamed over it, so an error never leaves a half-written file.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace sedisph::post {
+
+struct Table {
+    std::vector<std::string> comments; ///< without the leading "# "
+    std::vector<std::string> names;
+    std::vector<std::vector<double>> rows;
+
+    /// Index of the column called name, or -1.
+    int column(const std::string& name) const;
+    std::vector<double> values(std::size_t col) const;
+};
+
+/// Read a CSV table; a bad row is a PostError "FILE:LINE: ...".
+Table read_csv(const std::filesystem::path& file);
+
+/// The table as CSV text.
+std::string to_csv(const Table& t);
+
+/// Write text to target atomically (see above); PostError on failure.
+void write_text_atomically(const std::filesystem::path& target, const std::string& text);
+
+/// Let write(tmp) produce the file under a temporary name, then rename it to target. On any
+/// exception the temporary is removed and the target left untouched.
+void write_atomically(const std::filesystem::path& target,
+                      const std::function<void(const std::filesystem::path&)>& write);
+
+/// Write the table to file, or to standard output if file is empty or "-".
+void write_table(const std::filesystem::path& file, const Table& t);
+
+/// Format a number for CSV/JSON output (10 significant digits, "nan" for NaN).
+std::string fmt(double v);
+
+} // namespace sedisph::post

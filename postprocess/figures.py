@@ -1,0 +1,178 @@
+#!/usr/bin/python3
+"""Figures for sedisph-post (called by `sedisph-post figure ...`; run with /usr/bin/python3).
+
+  figures.py front    --curve RUN.csv [--reference REF.csv] [--x-column X --y-column Y] -o F.png
+  figures.py surface  --curve SURF.csv [--reference PTS.csv] -o F.png
+  figures.py snapshot --frame particles_NNNNNN.vtu -o F.png
+
+CSV files follow the sedisph-post convention: '#' comment lines, one header line, numbers.
+The PNG is written to a temporary name and renamed, so a failure leaves no partial file.
+Exit code 2 on bad input, with a message naming the file.
+"""
+import argparse
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def fail(msg):
+    print("figures.py: error: " + msg, file=sys.stderr)
+    sys.exit(2)
+
+
+def read_csv(path):
+    names, rows, comments = None, [], []
+    try:
+        with open(path) as f:
+            for lineno, line in enumerate(f, 1):
+                s = line.strip()
+                if not s:
+                    continue
+                if s.startswith("#"):
+                    comments.append(s[1:].strip())
+                    continue
+                cells = [c.strip() for c in s.split(",")]
+                if names is None:
+                    names = cells
+                    continue
+                if len(cells) != len(names):
+                    fail(f"{path}:{lineno}: {len(cells)} values, header has {len(names)}")
+                try:
+                    rows.append([float(c) for c in cells])
+                except ValueError:
+                    fail(f"{path}:{lineno}: not a number in \"{s}\"")
+    except OSError as e:
+        fail(f"{path}: {e.strerror}")
+    if names is None or not rows:
+        fail(f"{path}: no data")
+    return names, np.array(rows), comments
+
+
+def column(names, data, name, path):
+    if name not in names:
+        fail(f"{path}: no column \"{name}\" (columns: {', '.join(names)})")
+    return data[:, names.index(name)]
+
+
+def save(fig, out):
+    base, ext = os.path.splitext(out)
+    tmp = f"{base}.tmp{os.getpid()}{ext or '.png'}"
+    try:
+        fig.savefig(tmp, dpi=150, bbox_inches="tight")
+        os.replace(tmp, out)
+    except Exception as e:  # noqa: BLE001
+        if os.path.exists(tmp):
+            os.remove(tmp)
+        fail(f"{out}: cannot write ({e})")
+    print(f"wrote {out}")
+
+
+def front(args):
+    names, data, _ = read_csv(args.curve)
+    fig, ax = plt.subplots(figsize=(6, 4))
+    rx = ry = None
+    if args.reference:
+        rnames, rdata, _ = read_csv(args.reference)
+        rx, ry = rnames[0], rnames[1]
+        ax.plot(rdata[:, 0], rdata[:, 1], "ko", mfc="none", label="reference: "
+                + os.path.basename(args.reference))
+    x = args.x_column or (rx if rx in names else names[0])
+    y = args.y_column or (ry if ry in names else names[1])
+    ax.plot(column(names, data, x, args.curve), column(names, data, y, args.curve), "-",
+            color="tab:blue", label="run: " + os.path.basename(args.curve))
+    ax.set_xlabel(x)
+    ax.set_ylabel(y)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    save(fig, args.output)
+
+
+def surface(args):
+    names, data, _ = read_csv(args.curve)
+    t = column(names, data, "time_s", args.curve)
+    line = column(names, data, "line", args.curve)
+    x = column(names, data, "x_m", args.curve)
+    y = column(names, data, "y_m", args.curve)
+    fig, ax = plt.subplots(figsize=(8, 4))
+    times = np.unique(t)
+    colours = plt.cm.viridis(np.linspace(0, 1, max(len(times), 2)))
+    for k, tk in enumerate(times):
+        sel = t == tk
+        for li in np.unique(line[sel]):
+            s = sel & (line == li)
+            ax.plot(x[s], y[s], "-", color=colours[k], label=f"t = {tk:g} s" if li == 0 else None)
+    if args.reference:
+        rnames, rdata, _ = read_csv(args.reference)
+        ax.plot(rdata[:, 0], rdata[:, 1], "ko", mfc="none", ms=4, label="reference")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    save(fig, args.output)
+
+
+def snapshot(args):
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonCore import vtkCommand
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+
+    errors = []
+    r = vtkXMLUnstructuredGridReader()
+    r.AddObserver(vtkCommand.ErrorEvent, lambda *a: errors.append(a))
+    r.SetFileName(args.frame)
+    r.Update()
+    g = r.GetOutput()
+    if errors or g is None or g.GetPoints() is None:
+        fail(f"{args.frame}: cannot read the frame")
+    xyz = vtk_to_numpy(g.GetPoints().GetData())
+    pd = g.GetPointData()
+
+    def arr(name):
+        a = pd.GetArray(name)
+        return None if a is None else vtk_to_numpy(a)
+
+    vel, kind = arr("velocity"), arr("kind")
+    t = g.GetFieldData().GetArray("TimeValue")
+    fluid = np.ones(len(xyz), bool) if kind is None else kind == 0
+    fig, ax = plt.subplots(figsize=(9, 4))
+    if kind is not None:
+        ax.scatter(xyz[~fluid, 0], xyz[~fluid, 1], s=1, c="0.6", label="walls")
+    speed = np.zeros(len(xyz)) if vel is None else np.hypot(vel[:, 0], vel[:, 1])
+    sc = ax.scatter(xyz[fluid, 0], xyz[fluid, 1], s=2, c=speed[fluid], cmap="viridis")
+    fig.colorbar(sc, ax=ax, label="|V| [m/s]", shrink=0.8)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    if t is not None:
+        ax.set_title(f"t = {t.GetValue(0):.4g} s")
+    save(fig, args.output)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    sub = p.add_subparsers(dest="what", required=True)
+    f = sub.add_parser("front")
+    f.add_argument("--curve", required=True)
+    f.add_argument("--reference")
+    f.add_argument("--x-column")
+    f.add_argument("--y-column")
+    f.add_argument("-o", "--output", required=True)
+    s = sub.add_parser("surface")
+    s.add_argument("--curve", required=True)
+    s.add_argument("--reference")
+    s.add_argument("-o", "--output", required=True)
+    n = sub.add_parser("snapshot")
+    n.add_argument("--frame", required=True)
+    n.add_argument("-o", "--output", required=True)
+    args = p.parse_args()
+    {"front": front, "surface": surface, "snapshot": snapshot}[args.what](args)
+
+
+if __name__ == "__main__":
+    main()

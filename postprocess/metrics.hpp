@@ -1,0 +1,29 @@
+// Error metrics of a run curve y_run(x) against reference points (x_i, y_i).
+// The run curve is sorted by x and interpolated linearly onto each reference x_i that lies
+// inside its range (reference points outside it are counted as n_outside and not used):
+//   e_i = y_run(x_i) - y_i
+//   rmse = sqrt(mean e_i^2), max_abs = max |e_i|,
+//   mean_rel = mean |e_i| / |y_i|, max_rel = max |e_i| / |y_i|   (over y_i != 0),
+// all in the units of y (relative errors dimensionless). The peak of each curve is its largest
+// y and the x where it occurs (for a time series: the time of the peak).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace sedisph::post {
+
+struct Metrics {
+    std::size_t n = 0, n_outside = 0, n_rel = 0;
+    double rmse = 0, max_abs = 0, mean_rel = 0, max_rel = 0;
+    double run_peak_x = 0, run_peak_y = 0, ref_peak_x = 0, ref_peak_y = 0;
+};
+
+/// Linear interpolation of (xs, ys) (xs sorted ascending) at x; NaN outside [xs.front, xs.back].
+double interpolate_linear(const std::vector<double>& xs, const std::vector<double>& ys, double x);
+
+/// Metrics as above. Non-finite run values are dropped before interpolation.
+Metrics compare_curves(std::vector<double> run_x, std::vector<double> run_y,
+                       const std::vector<double>& ref_x, const std::vector<double>& ref_y);
+
+} // namespace sedisph::post
