@@ -61,6 +61,10 @@ template <class Table> std::string valid_names(const Table& t) {
 
 /// One table of the scene, with the keys it has handed out, so that leftovers (unknown
 /// keys) can be reported.
+/// Key paths set on the command line (--set), with the argument that set them, so that
+/// their errors point at the argument instead of the file.
+thread_local const std::map<std::string, std::string>* g_overridden = nullptr;
+
 class Section {
   public:
     Section(const toml::table* t, std::string path, const std::string* file)
@@ -75,6 +79,9 @@ class Section {
         return t_ ? location_of(t_->source(), *file_) : SourceLocation{*file_, 1, 1};
     }
     SourceLocation where(std::string_view k) const {
+        if (g_overridden)
+            if (auto it = g_overridden->find(key_path(k)); it != g_overridden->end())
+                return {"--set " + it->second, 1, 1};
         if (t_)
             if (const toml::node* n = t_->get(k))
                 return location_of(n->source(), *file_);
@@ -320,8 +327,15 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
             throw SceneError({path, 1, 1}, "(file)", std::string(e.description()));
         throw SceneError(l, "(syntax)", std::string(e.description()));
     }
-    for (const std::string& o : overrides)
+    std::map<std::string, std::string> overridden;
+    for (const std::string& o : overrides) {
         apply_override(doc, o);
+        overridden[o.substr(0, o.find('='))] = o;
+    }
+    g_overridden = &overridden;
+    struct Reset {
+        ~Reset() { g_overridden = nullptr; }
+    } reset;
 
     const std::string* file = &out.path;
     Section root(&doc, "", file);
@@ -352,7 +366,7 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
         if (!d.present())
             root.fail("discretisation", "missing required table [discretisation] (dx = ...)");
         s.dx = d.positive("dx");
-        s.h_over_dx = d.in_range("h_over_dx", 1.0, 2.5, 1.3);
+        s.h_over_dx = d.in_range("h_over_dx", 1.0, 2.5, 1.5);
         s.kernel = d.choice("kernel", kernel_names, KernelKind::wendland_c2);
         const real w = s.domain_max.x - s.domain_min.x, hgt = s.domain_max.y - s.domain_min.y;
         if (s.dx * 4 > std::min(w, hgt))
@@ -662,9 +676,10 @@ std::string resolved_toml(const SceneSpec& s, const std::string& git_revision) {
         o << "sps_cs = " << num(s.sps_cs) << "\nsps_ci = " << num(s.sps_ci) << "\n";
     o << "\n[boundary]\ntype = " << quoted(std::string(name_of(boundary_names, s.boundary)))
       << "\nspacing = " << num(s.wall_spacing) << "\n";
-    if (s.boundary == BoundaryKind::dynamic)
-        o << "layers = " << (s.wall_layers > 0 ? std::to_string(s.wall_layers) : "0") << "\n";
-    else {
+    if (s.boundary == BoundaryKind::dynamic) {
+        if (s.wall_layers > 0)
+            o << "layers = " << s.wall_layers << "\n";
+    } else {
         if (!std::isnan(s.still_water_level))
             o << "still_water_level = " << num(s.still_water_level) << "\n";
         o << "repulsive_k = " << num(s.repulsive_k) << "\n";

@@ -66,7 +66,7 @@ struct SceneSpec {
 
     // [discretisation]
     real dx = 0;
-    real h_over_dx = 1.3;
+    real h_over_dx = 1.5;
     KernelKind kernel = KernelKind::wendland_c2;
 
     // [time]

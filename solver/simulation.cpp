@@ -4,6 +4,7 @@
 #include "kernels.hpp"
 #include "parallel.hpp"
 #include "registry.hpp"
+#include "symplectic.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -191,20 +192,31 @@ real Simulation::stable_dt(DtLimit& limit) const {
     return dt;
 }
 
+void Simulation::size_scratch() {
+    const std::size_t n = P_.size();
+    if (rates_.ax.size() == n)
+        return;
+    rates_.resize(n);
+    if (scene_.viscosity == ViscosityKind::laminar_sps) {
+        rates_.txx.resize(n);
+        rates_.txy.resize(n);
+        rates_.tyy.resize(n);
+    }
+    for (auto* a : {&xh_, &yh_, &vxh_, &vyh_, &rhoh_, &ph_})
+        a->resize(n);
+}
+
+const Rates& Simulation::compute_rates() {
+    prepare_neighbours(P_.x.data(), P_.y.data(), false);
+    size_scratch();
+    evaluate({P_.x.data(), P_.y.data(), P_.vx.data(), P_.vy.data(), P_.rho.data(), P_.p.data()});
+    return rates_;
+}
+
 void Simulation::step(real max_dt) {
-    const std::size_t n0 = P_.size();
     prepare_neighbours(P_.x.data(), P_.y.data(), true);
     const std::size_t n = P_.size();
-    if (n != n0 || rates_.ax.size() != n) {
-        rates_.resize(n);
-        if (scene_.viscosity == ViscosityKind::laminar_sps) {
-            rates_.txx.resize(n);
-            rates_.txy.resize(n);
-            rates_.tyy.resize(n);
-        }
-        for (auto* a : {&xh_, &yh_, &vxh_, &vyh_, &rhoh_, &ph_})
-            a->resize(n);
-    }
+    size_scratch();
 
     // Forces of state n, then the step they allow.
     evaluate({P_.x.data(), P_.y.data(), P_.vx.data(), P_.vy.data(), P_.rho.data(), P_.p.data()});
@@ -239,18 +251,22 @@ void Simulation::step(real max_dt) {
     // Predictor (eq. 22).
     parallel_for_each(n, [&](std::size_t i) {
         if (P_.kind[i] == Kind::fluid) {
-            xh_[i] = P_.x[i] + half * P_.vx[i];
-            yh_[i] = P_.y[i] + half * P_.vy[i];
-            vxh_[i] = P_.vx[i] + half * rates_.ax[i];
-            vyh_[i] = P_.vy[i] + half * rates_.ay[i];
-            rhoh_[i] = P_.rho[i] + half * rates_.drho[i];
+            const auto hx = symplectic::predict(P_.x[i], P_.vx[i], rates_.ax[i], dt);
+            const auto hy = symplectic::predict(P_.y[i], P_.vy[i], rates_.ay[i], dt);
+            xh_[i] = hx.x;
+            vxh_[i] = hx.v;
+            yh_[i] = hy.x;
+            vyh_[i] = hy.v;
+            rhoh_[i] = symplectic::predict_density(P_.rho[i], rates_.drho[i], dt);
         } else {
             xh_[i] = P_.x[i];
             yh_[i] = P_.y[i];
             vxh_[i] = P_.vx[i];
             vyh_[i] = P_.vy[i];
-            rhoh_[i] = dynamic ? std::max(P_.rho[i] + half * rates_.drho[i], eos_rho0_[P_.phase[i]])
-                               : P_.rho[i];
+            rhoh_[i] = dynamic
+                           ? std::max(symplectic::predict_density(P_.rho[i], rates_.drho[i], dt),
+                                      eos_rho0_[P_.phase[i]])
+                           : P_.rho[i];
         }
     });
     place_walls(t_ + half, xh_.data(), yh_.data(), vxh_.data(), vyh_.data());
@@ -262,17 +278,20 @@ void Simulation::step(real max_dt) {
 
     // Corrector (eq. 23).
     parallel_for_each(n, [&](std::size_t i) {
-        const real eps = -(rates_.drho[i] / rhoh_[i]) * dt;
         if (P_.kind[i] == Kind::fluid) {
-            P_.vx[i] = vxh_[i] + half * rates_.ax[i];
-            P_.vy[i] = vyh_[i] + half * rates_.ay[i];
-            P_.x[i] = xh_[i] + half * P_.vx[i];
-            P_.y[i] = yh_[i] + half * P_.vy[i];
-            P_.rho[i] = P_.rho[i] * (2 - eps) / (2 + eps);
+            const auto cx = symplectic::correct(xh_[i], P_.vx[i], rates_.ax[i], dt);
+            const auto cy = symplectic::correct(yh_[i], P_.vy[i], rates_.ay[i], dt);
+            P_.x[i] = cx.x;
+            P_.vx[i] = cx.v;
+            P_.y[i] = cy.x;
+            P_.vy[i] = cy.v;
+            P_.rho[i] = symplectic::correct_density(P_.rho[i], rates_.drho[i], rhoh_[i], dt);
         } else if (dynamic) {
             // Wall density is not let below rho0, so walls never pull fluid in
             // (DualSPHysics does the same).
-            P_.rho[i] = std::max(P_.rho[i] * (2 - eps) / (2 + eps), eos_rho0_[P_.phase[i]]);
+            P_.rho[i] =
+                std::max(symplectic::correct_density(P_.rho[i], rates_.drho[i], rhoh_[i], dt),
+                         eos_rho0_[P_.phase[i]]);
         }
     });
     t_ += dt;

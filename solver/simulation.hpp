@@ -95,6 +95,12 @@ class Simulation {
     std::vector<std::string> active_terms() const;
     static constexpr int force_evaluations_per_step = 2;
 
+    /// Rates (Dv/Dt, Drho/Dt) of the current state, without advancing or reordering:
+    /// for tests of the operators and for diagnostics.
+    const Rates& compute_rates();
+    /// Direct access to the state, for tests and restarts. Reordering keeps `id`.
+    Particles& state() { return P_; }
+
     Diagnostics diagnostics() const;
     /// First non-finite or out-of-range quantity, if any.
     std::optional<StateFault> check_state() const;
@@ -102,6 +108,7 @@ class Simulation {
   private:
     void prepare_neighbours(const real* x, const real* y, bool reorder);
     void evaluate(const StateView& s);
+    void size_scratch();
     void place_walls(real t, real* x, real* y, real* vx, real* vy) const;
     void update_pressure(const real* rho, real* p) const;
     real stable_dt(DtLimit& limit) const;

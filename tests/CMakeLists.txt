@@ -1,1 +1,38 @@
 find_package(Catch2 REQUIRED)
+include(Catch)
+
+add_executable(sedisph_tests test_main.cpp test_kernels.cpp test_cell_grid.cpp
+               test_eos_integrator.cpp test_operators.cpp test_scene_reader.cpp)
+target_link_libraries(sedisph_tests PRIVATE sedisph_io Catch2::Catch2)
+target_compile_definitions(sedisph_tests PRIVATE SEDISPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+catch_discover_tests(sedisph_tests TEST_PREFIX "unit: ")
+
+add_executable(sedisph_regression test_main.cpp test_regression.cpp)
+target_link_libraries(sedisph_regression PRIVATE sedisph_io Catch2::Catch2)
+target_compile_definitions(sedisph_regression PRIVATE SEDISPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+catch_discover_tests(sedisph_regression TEST_PREFIX "regression: ")
+
+# End-to-end through the programs: run folders, determinism, bad input, ParaView.
+set(SEDISPH_BIN $<TARGET_FILE:sedisph>)
+add_test(NAME "cli: run folder, 1 vs 2 threads bitwise identical"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_folder.sh $<TARGET_FILE:sedisph>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_run)
+add_test(NAME "cli: bad input exits 2 and writes nothing"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:sedisph>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_bad)
+
+# ParaView's own Python client opens a run. Debian's python3-paraview conflicts with
+# libvtk9-dev, so scripts/install-deps.sh unpacks it under /opt/sedisph (README).
+find_program(SEDISPH_PVPYTHON pvpython HINTS /opt/sedisph/python3-paraview/usr/bin)
+if(SEDISPH_PVPYTHON)
+  get_filename_component(_pvbin ${SEDISPH_PVPYTHON} DIRECTORY)
+  add_test(NAME "paraview: pvpython opens run.pvd"
+           COMMAND ${SEDISPH_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/pvpython_check.py
+                   ${_pvbin}/../lib/python3/dist-packages ${CMAKE_CURRENT_BINARY_DIR}/cli_run/r1)
+  set_tests_properties("paraview: pvpython opens run.pvd" PROPERTIES
+                       DEPENDS "cli: run folder, 1 vs 2 threads bitwise identical")
+else()
+  add_test(NAME "paraview: pvpython opens run.pvd"
+           COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: pvpython not found; run scripts/install-deps.sh")
+  set_tests_properties("paraview: pvpython opens run.pvd" PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED")
+endif()

@@ -1,0 +1,92 @@
+// The cell grid against a brute-force N^2 neighbour search, and its thread independence.
+#include "solver/cell_grid.hpp"
+
+#include <catch2/catch.hpp>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <random>
+
+using namespace sedisph;
+
+namespace {
+struct Cloud {
+    std::vector<real> x, y;
+};
+Cloud random_cloud(std::size_t n, unsigned seed, Vec2 lo, Vec2 hi) {
+    std::mt19937_64 gen(seed);
+    std::uniform_real_distribution<real> ux(lo.x, hi.x), uy(lo.y, hi.y);
+    Cloud c;
+    for (std::size_t i = 0; i < n; ++i) {
+        c.x.push_back(ux(gen));
+        c.y.push_back(uy(gen));
+    }
+    // A few outside the domain and one NaN: they must never be anyone's neighbour.
+    c.x.push_back(hi.x + 0.01);
+    c.y.push_back(0.5 * (lo.y + hi.y));
+    c.x.push_back(lo.x - 1);
+    c.y.push_back(lo.y - 1);
+    c.x.push_back(std::numeric_limits<real>::quiet_NaN());
+    c.y.push_back(0.3);
+    return c;
+}
+} // namespace
+
+TEST_CASE("cell grid finds exactly the brute-force neighbours", "[grid]") {
+    const Vec2 lo{-0.1, 0.0}, hi{0.9, 0.5};
+    const real radius = 0.037;
+    const Cloud c = random_cloud(3000, 42, lo, hi);
+    CellGrid grid(lo, hi, radius);
+    grid.build(c.x, c.y);
+    CHECK(grid.inside() == 3000);
+    CHECK(grid.outside().size() == 3);
+
+    for (std::size_t i = 0; i < c.x.size(); ++i) {
+        std::vector<std::size_t> fast, slow;
+        grid.for_each_neighbor(i, c.x, c.y, radius, [&](std::size_t j, real dx, real dy, real r2) {
+            fast.push_back(j);
+            REQUIRE(dx == c.x[i] - c.x[j]);
+            REQUIRE(dy == c.y[i] - c.y[j]);
+            REQUIRE(r2 == dx * dx + dy * dy);
+        });
+        if (i < 3000)
+            for (std::size_t j = 0; j < 3000; ++j) {
+                const real dx = c.x[i] - c.x[j], dy = c.y[i] - c.y[j];
+                if (j != i && dx * dx + dy * dy < radius * radius)
+                    slow.push_back(j);
+            }
+        std::sort(fast.begin(), fast.end());
+        REQUIRE(fast == slow);
+    }
+}
+
+TEST_CASE("cell grid order is the same for 1 and 2 threads", "[grid][determinism]") {
+    // 200k particles: several sort chunks, so the parallel path is exercised.
+    const Vec2 lo{0, 0}, hi{2, 1};
+    const Cloud c = random_cloud(200000, 7, lo, hi);
+    auto run = [&](int threads) {
+        tbb::task_arena arena(threads);
+        std::vector<CellGrid::index> sorted;
+        std::vector<std::size_t> neighbours;
+        arena.execute([&] {
+            CellGrid g(lo, hi, 0.01);
+            g.build(c.x, c.y);
+            sorted.assign(g.sorted().begin(), g.sorted().end());
+            for (std::size_t i = 0; i < c.x.size(); i += 97)
+                g.for_each_neighbor(i, c.x, c.y, 0.01, [&](std::size_t j, real, real, real) {
+                    neighbours.push_back(j);
+                });
+        });
+        return std::make_pair(sorted, neighbours);
+    };
+    const auto one = run(1), two = run(2);
+    CHECK(one.first == two.first);
+    CHECK(one.second == two.second);
+    // Stable: within each cell, indices ascend.
+    CellGrid g(lo, hi, 0.01);
+    g.build(c.x, c.y);
+    const auto s = g.sorted();
+    for (std::size_t k = 1; k < g.inside(); ++k)
+        if (g.cell_of_particle(s[k]) == g.cell_of_particle(s[k - 1]))
+            REQUIRE(s[k] > s[k - 1]);
+}

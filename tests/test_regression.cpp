@@ -1,0 +1,115 @@
+// Shortened real scenes, asserting the physical facts of docs/validation.md.
+#include "io/scene_reader.hpp"
+#include "solver/simulation.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+using namespace sedisph;
+namespace fs = std::filesystem;
+
+namespace {
+io::LoadedScene load(const char* name, std::vector<std::string> sets = {}) {
+    return io::read_scene((fs::path(SEDISPH_SOURCE_DIR) / "cases" / name / "scene.toml").string(),
+                          sets);
+}
+} // namespace
+
+TEST_CASE("hydrostatic tank stays hydrostatic (dynamic walls)", "[regression][hydrostatic]") {
+    // The full case: 1.0 m x 0.5 m of water, dx = 0.02, 2 s.
+    const io::LoadedScene scene = load("hydrostatic");
+    Simulation sim(scene.spec);
+    const real H = 0.5, rho0 = 1000, g = 9.81, dx = scene.spec.dx;
+    real ke_max = 0;
+    while (sim.time() < 2.0 - 1e-12) {
+        sim.step(2.0 - sim.time());
+        ke_max = std::max(ke_max, sim.diagnostics().kinetic_energy);
+    }
+    const Particles& P = sim.particles();
+    // Bottom pressure: mean over the lowest fluid row away from the side walls, against
+    // rho0 g (H - y) at that row's mean height. 2 %: the SPH lattice error of the
+    // pressure gradient at h/dx = 1.5 is 0.3 %, the acoustic oscillation ~1 %.
+    real ymin = 1e9;
+    for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.kind[i] == Kind::fluid)
+            ymin = std::min(ymin, P.y[i]);
+    real psum = 0, ysum = 0;
+    int n = 0;
+    bool crossed = false;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        if (P.kind[i] != Kind::fluid)
+            continue;
+        if (P.x[i] <= 0 || P.x[i] >= 1.0 || P.y[i] <= 0)
+            crossed = true;
+        if (P.y[i] < ymin + 0.5 * dx && P.x[i] > 0.1 && P.x[i] < 0.9) {
+            psum += P.p[i];
+            ysum += P.y[i];
+            ++n;
+        }
+    }
+    REQUIRE(n > 30);
+    const real p_bottom = psum / n, y_row = ysum / n;
+    INFO("bottom row p = " << p_bottom << " Pa at y = " << y_row);
+    CHECK(p_bottom == Approx(rho0 * g * (H - y_row)).epsilon(0.02));
+    CHECK(!crossed);
+    CHECK(sim.removed() == 0);
+    // Energy: the start-up transient stays tiny (KE / (M g H) < 1e-5) and has passed
+    // its peak; spurious speeds stay below 1 % of c0.
+    const Diagnostics d = sim.diagnostics();
+    CHECK(d.kinetic_energy / (d.total_mass * g * H) < 1e-5);
+    CHECK(d.kinetic_energy < ke_max);
+    CHECK(d.max_speed < 0.01 * scene.spec.phases[0].c0);
+    // Mass is conserved exactly (particles carry it).
+    CHECK(d.total_mass == Approx(rho0 * 1.0 * H).epsilon(0.011));
+}
+
+TEST_CASE("hydrostatic tank with Monaghan-Kos repulsive walls stays bounded",
+          "[regression][hydrostatic]") {
+    // The paper's wall model: no particle through a wall, no NaN, energy bounded. Its
+    // spurious velocities are far larger than with dynamic walls (docs/validation.md).
+    const io::LoadedScene scene = load("hydrostatic", {"boundary.type=repulsive", "time.end=1.0"});
+    Simulation sim(scene.spec);
+    while (sim.time() < 1.0 - 1e-12)
+        sim.step(1.0 - sim.time());
+    CHECK(!sim.check_state());
+    const Particles& P = sim.particles();
+    for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.kind[i] == Kind::fluid) {
+            REQUIRE(P.x[i] > 0);
+            REQUIRE(P.x[i] < 1.0);
+            REQUIRE(P.y[i] > 0);
+        }
+    const Diagnostics d = sim.diagnostics();
+    // Bounded: KE below 1 % of the potential energy M g H / 2.
+    CHECK(d.kinetic_energy < 0.01 * 0.5 * d.total_mass * 9.81 * 0.5);
+}
+
+TEST_CASE("dam break front runs ahead like Martin & Moyce (coarse)", "[regression][dambreak]") {
+    // a/20 spacing, to T = 2.5. The front (largest x of fluid on the bed) must stay
+    // within 20 % of Martin & Moyce's Table 2 at this coarse spacing, be monotone, and
+    // stay behind the shallow-water (Ritter) bound Z = 1 + 2T.
+    const real a = 0.05715, g = 9.81;
+    const io::LoadedScene scene =
+        load("dambreak_martin_moyce", {"discretisation.dx=0.0028575", "time.end=0.14"});
+    Simulation sim(scene.spec);
+    const std::vector<std::pair<real, real>> ref{
+        {0.84, 1.22}, {1.19, 1.44}, {1.63, 1.89}, {1.98, 2.33}, {2.51, 3.0}};
+    real last_front = 0;
+    for (auto [T, Z] : ref) {
+        const real t = T / std::sqrt(2 * g / a);
+        while (sim.time() < t - 1e-12)
+            sim.step(t - sim.time());
+        const Particles& P = sim.particles();
+        real front = 0;
+        for (std::size_t i = 0; i < P.size(); ++i)
+            if (P.kind[i] == Kind::fluid && P.y[i] < 3 * scene.spec.dx)
+                front = std::max(front, P.x[i] + 0.5 * scene.spec.dx);
+        const real Zs = front / a;
+        INFO("T = " << T << ": Z = " << Zs << ", Martin & Moyce " << Z);
+        CHECK(Zs == Approx(Z).epsilon(0.20));
+        CHECK(Zs < 1 + 2 * T);
+        CHECK(front >= last_front);
+        last_front = front;
+    }
+}

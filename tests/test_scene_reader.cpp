@@ -1,0 +1,106 @@
+// The scene reader: every file in tests/bad_scenes/ must be rejected with the key and
+// message its header names, at the line marked "# <-- error" (when marked); good scenes
+// round-trip through the resolved TOML.
+#include "io/scene_reader.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+using namespace sedisph;
+namespace fs = std::filesystem;
+
+#ifndef SEDISPH_SOURCE_DIR
+#error "SEDISPH_SOURCE_DIR must be defined"
+#endif
+
+namespace {
+std::string header_value(const std::string& text, const std::string& tag) {
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line))
+        if (line.rfind("# " + tag + ": ", 0) == 0)
+            return line.substr(tag.size() + 4);
+    return "";
+}
+int marked_line(const std::string& text) {
+    std::istringstream in(text);
+    std::string line;
+    for (int n = 1; std::getline(in, line); ++n)
+        if (line.find("# <-- error") != std::string::npos)
+            return n;
+    return 0;
+}
+} // namespace
+
+TEST_CASE("every bad scene fails with its named key, message and line", "[scene]") {
+    const fs::path dir = fs::path(SEDISPH_SOURCE_DIR) / "tests" / "bad_scenes";
+    std::size_t count = 0;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        if (entry.path().extension() != ".toml")
+            continue;
+        ++count;
+        std::ifstream f(entry.path());
+        const std::string text((std::istreambuf_iterator<char>(f)), {});
+        const std::string key = header_value(text, "expect-key");
+        const std::string msg = header_value(text, "expect-message");
+        const int line = marked_line(text);
+        INFO(entry.path().filename().string());
+        bool threw = false;
+        try {
+            const io::LoadedScene s = io::read_scene(entry.path().string());
+            io::build_checked(s);
+        } catch (const io::SceneError& e) {
+            threw = true;
+            INFO(e.what());
+            CHECK(e.key == key);
+            CHECK(e.message.find(msg) != std::string::npos);
+            CHECK(e.where.file == entry.path().string());
+            if (line)
+                CHECK(e.where.line == line);
+            CHECK(e.where.column >= 1);
+        }
+        CHECK(threw);
+    }
+    CHECK(count >= 30);
+}
+
+TEST_CASE("--set overrides values, and its errors name the argument", "[scene]") {
+    const std::string good =
+        (fs::path(SEDISPH_SOURCE_DIR) / "cases" / "hydrostatic" / "scene.toml").string();
+    const io::LoadedScene s = io::read_scene(
+        good, {"time.end=0.3", "discretisation.kernel=cubic_spline", "phase[0].max_speed=4.2"});
+    CHECK(s.spec.end_time == 0.3);
+    CHECK(s.spec.kernel == KernelKind::cubic_spline);
+    CHECK(s.spec.phases[0].c0 == Approx(42));
+    try {
+        io::read_scene(good, {"time.cfl=7"});
+        FAIL("no error");
+    } catch (const io::SceneError& e) {
+        CHECK(e.key == "time.cfl");
+        CHECK(e.where.file == "--set time.cfl=7");
+    }
+    CHECK_THROWS_AS(io::read_scene(good, {"nonsense"}), io::SceneError);
+    CHECK_THROWS_AS(io::read_scene(good, {"phase[5].c0=1"}), io::SceneError);
+    CHECK_THROWS_AS(io::read_scene(good, {"time.nonsense=1"}), io::SceneError);
+}
+
+TEST_CASE("resolved scenes read back to the same scene", "[scene]") {
+    for (const char* name : {"hydrostatic", "dambreak_martin_moyce", "dambreak_lobovsky"}) {
+        INFO(name);
+        const fs::path p = fs::path(SEDISPH_SOURCE_DIR) / "cases" / name / "scene.toml";
+        const io::LoadedScene a = io::read_scene(p.string());
+        const std::string text = io::resolved_toml(a.spec, "test");
+        const fs::path tmp =
+            fs::temp_directory_path() / (std::string("resolved_") + name + ".toml");
+        std::ofstream(tmp) << text;
+        const io::LoadedScene b = io::read_scene(tmp.string());
+        CHECK(io::resolved_toml(b.spec, "test") == text);
+        const BuiltScene pa = io::build_checked(a), pb = io::build_checked(b);
+        CHECK(pa.particles.x == pb.particles.x);
+        CHECK(pa.particles.rho == pb.particles.rho);
+        fs::remove(tmp);
+    }
+}
