@@ -181,6 +181,8 @@ bool on_free_surface(const Sampler& s, int phase, double x, double y) {
     const Sample q = s.at(x, y);
     if (q.c_wall >= 0.5)
         return false; // inside a wall
+    if (q.fill_fluid() >= 0.75)
+        return false; // inside the fluid: an interface with another phase, not a free surface
     if (q.c_wall < 0.01)
         return true; // no wall within reach
     // Near a wall: drop the underside of fluid that hovers over a wall (SPH boundary
@@ -222,7 +224,9 @@ Table surface_table(const Run& run, const std::string& phase, const std::vector<
         "sedisph-post surface: run " + run.dir.string() + ", phase " + phase,
         "method: 0.5 iso-line of the fill fraction F = c_phase / (1 - c_wall), c = plain SPH "
         "kernel sum sum V_j W_ij (not Shepard-normalised), on a grid of spacing dx/2, marching "
-        "squares + vtkStripper; removed: points inside walls (c_wall >= 0.5) and the underside of "
+        "squares + vtkStripper; removed: points inside walls (c_wall >= 0.5), interfaces with "
+        "other phases (F_fluid >= "
+        "0.75) and the underside of "
         "fluid hovering over a wall (grad F and grad c_wall more than 120 degrees apart)"};
     return lines_table(run, times, progress, head,
                        [&](const Frame& f) { return surface_of(f, f.phase_index(phase)); });

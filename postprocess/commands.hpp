@@ -8,7 +8,8 @@
 //             the same up the band x_back + [dx/2, 2h] (x_back = leftmost particle - dx/2),
 //             minus y_bed.
 //  surface:   0.5 iso-line of F_phase on a grid of spacing dx/2 around the phase, as ordered
-//             polylines, without the points inside walls (c_wall >= 0.5) and without the
+//             polylines, without the points inside walls (c_wall >= 0.5), on interfaces with
+//             other fluid phases (fill of all fluid F_fluid >= 0.75), and without the
 //             underside of fluid that hovers about a spacing over a wall (where c_wall > 0.01
 //             and grad F, grad c_wall are more than 120 degrees apart: the fluid lies on the
 //             far side of the wall).

@@ -1,0 +1,386 @@
+// sedisph-post on synthetic run folders with known answers (see synthetic_run.hpp).
+#include "commands.hpp"
+#include "csv.hpp"
+#include "metrics.hpp"
+#include "run_reader.hpp"
+#include "synthetic_run.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using namespace sedisph::post;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+    const fs::path d =
+        fs::temp_directory_path() / ("sedisph_post_test_" + std::to_string(::getpid())) / name;
+    fs::create_directories(d.parent_path());
+    return d;
+}
+
+constexpr double dx = 0.01, L = 0.2, H = 0.1;
+
+// Water rectangle [0, L] x [0, H] in a tank (walls below y = 0 and left of x = 0), with
+// velocity u = 0.1 + 0.5 x + 0.2 y, v = -0.3 x + 0.1 y and pressure 1000 g (H - y).
+std::array<double, 3> linear(double x, double y) {
+    return {0.1 + 0.5 * x + 0.2 * y, -0.3 * x + 0.1 * y, 1000 * 9.81 * (H - y)};
+}
+
+synth::Run rectangle_run(double slope = 0) {
+    synth::Run r;
+    r.dx = dx;
+    r.h = 1.3 * dx;
+    for (int f = 0; f < 2; ++f) {
+        synth::Frame fr;
+        fr.time = 0.1 * f;
+        fr.particles = synth::lattice(
+            dx, 20, 40, [&](double x, double y) { return y < H + slope * x && x < L; }, 0, linear);
+        const auto w = synth::tank_walls(dx, L + 0.1, 0.3);
+        fr.particles.insert(fr.particles.end(), w.begin(), w.end());
+        r.frames.push_back(fr);
+    }
+    return r;
+}
+
+struct Result {
+    int code;
+    std::string err;
+};
+
+Result run_cli(const std::string& args) {
+    const fs::path err = scratch("stderr.txt");
+    const std::string cmd =
+        std::string(SEDISPH_POST_EXE) + " -q " + args + " > /dev/null 2> " + err.string();
+    const int status = std::system(cmd.c_str());
+    std::ifstream in(err);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
+}
+
+double distance_to_rectangle_top_and_side(double x, double y) {
+    // The free surface of the rectangle: top y = H (0 <= x <= L) and side x = L (0 <= y <= H).
+    const double top = std::hypot(x - std::clamp(x, 0.0, L), y - H);
+    const double side = std::hypot(x - L, y - std::clamp(y, 0.0, H));
+    return std::min(top, side);
+}
+
+} // namespace
+
+TEST_CASE("post: kernels are normalised and have support 2h", "[post]") {
+    for (auto k : {KernelType::wendland_c2, KernelType::cubic_spline}) {
+        const double h = 0.7;
+        double sum = 0;
+        const double dr = 1e-4;
+        for (double r = dr / 2; r < 2 * h; r += dr)
+            sum += kernel_w(k, r, h) * 2 * M_PI * r * dr;
+        CHECK(sum == Approx(1.0).epsilon(1e-6));
+        CHECK(kernel_w(k, 2 * h, h) == 0.0);
+    }
+}
+
+TEST_CASE("post: reader reads a synthetic frame and its arrays", "[post]") {
+    const fs::path dir = scratch("reader");
+    synth::write(dir, rectangle_run());
+    const Run run = open_run(dir);
+    REQUIRE(run.frames.size() == 2);
+    CHECK(run.frames[1].time == Approx(0.1));
+    const Frame f = read_frame(run.frames[0].file);
+    CHECK(f.dx == dx);
+    CHECK(f.kernel == "wendland_c2");
+    CHECK(f.has_kind);
+    CHECK(f.phase_index("water") == 0);
+    CHECK_THROWS_WITH(f.phase_index("mud"),
+                      Catch::Contains("no phase called \"mud\"") && Catch::Contains(".vtu"));
+    CHECK(f.volume(0) == Approx(dx * dx));
+}
+
+TEST_CASE("post: surface of a flat rectangle lies within 0.5 dx of the truth", "[post]") {
+    const fs::path dir = scratch("surface");
+    synth::write(dir, rectangle_run());
+    const Frame f = read_frame(open_run(dir).frames[0].file);
+    const auto lines = surface_of(f, 0);
+    REQUIRE(!lines.empty());
+    double worst = 0, xmin = 1, ymin = 1;
+    for (const auto& l : lines)
+        for (const auto& p : l) {
+            worst = std::max(worst, distance_to_rectangle_top_and_side(p[0], p[1]));
+            xmin = std::min(xmin, p[0]);
+            ymin = std::min(ymin, p[1]);
+        }
+    INFO("worst distance / dx = " << worst / dx);
+    CHECK(worst < 0.5 * dx);
+    // It spans the top from the back wall to the side down to the bed, and nothing else
+    // (no line along the wetted walls or the bed).
+    CHECK(xmin < 2 * dx);
+    CHECK(ymin < 2 * dx);
+    CHECK(lines.size() == 1);
+}
+
+TEST_CASE("post: surface of a sloped free surface lies within 0.5 dx of the truth", "[post]") {
+    const double slope = 0.25;
+    const fs::path dir = scratch("slope");
+    synth::write(dir, rectangle_run(slope));
+    const Frame f = read_frame(open_run(dir).frames[0].file);
+    const auto lines = surface_of(f, 0);
+    REQUIRE(!lines.empty());
+    std::size_t on_top = 0;
+    for (const auto& l : lines)
+        for (const auto& p : l) {
+            if (p[0] > L - 3 * dx || p[0] < 3 * dx)
+                continue; // the side wall and the corners are not on the slope
+            // distance to the line y = H + slope x
+            const double d = std::abs(p[1] - H - slope * p[0]) / std::hypot(1.0, slope);
+            CHECK(d < 0.5 * dx);
+            ++on_top;
+        }
+    CHECK(on_top > 10);
+}
+
+TEST_CASE("post: front and back-wall height of a rectangle within 0.5 dx", "[post]") {
+    const fs::path dir = scratch("front");
+    synth::write(dir, rectangle_run());
+    FrontOptions o;
+    o.phase = "water";
+    o.scaling = martin_moyce(0.05715, 9.81);
+    const Table t = front_table(open_run(dir), o, false);
+    REQUIRE(t.rows.size() == 2);
+    const auto& r = t.rows[0];
+    CHECK(std::abs(r[t.column("x_front_m")] - L) < 0.5 * dx);
+    CHECK(std::abs(r[t.column("height_back_m")] - H) < 0.5 * dx);
+    CHECK(r[t.column("y_bed_m")] == Approx(0).margin(1e-12));
+    CHECK(r[t.column("Z")] == Approx(r[t.column("x_front_m")] / 0.05715));
+    CHECK(t.rows[1][t.column("T")] == Approx(0.1 * std::sqrt(2 * 9.81 / 0.05715)));
+}
+
+TEST_CASE("post: front ignores a detached droplet and survives a hovering tongue", "[post]") {
+    synth::Run r = rectangle_run();
+    auto& ps = r.frames[0].particles;
+    // a droplet 6 dx ahead of the front, sitting on the bed
+    synth::P drop = ps[0];
+    drop.x = L + 6 * dx;
+    drop.y = 0.5 * dx;
+    ps.push_back(drop);
+    // and lift the whole fluid by one spacing (the boundary gap of a real run)
+    for (auto& p : r.frames[1].particles)
+        if (p.kind == 0)
+            p.y += dx;
+    const fs::path dir = scratch("droplet");
+    synth::write(dir, r);
+    FrontOptions o;
+    o.phase = "water";
+    const Table t = front_table(open_run(dir), o, false);
+    CHECK(std::abs(t.rows[0][1] - L) < 0.5 * dx);
+    CHECK(std::abs(t.rows[1][1] - L) < 0.5 * dx);
+}
+
+TEST_CASE("post: field matches the linear velocity and pressure inside the fluid", "[post]") {
+    const fs::path dir = scratch("field");
+    synth::write(dir, rectangle_run());
+    const Frame f = read_frame(open_run(dir).frames[0].file);
+    const Sampler s(f);
+    // Off-lattice points at least 2h from the surface and the walls. A Shepard sum
+    // reproduces a linear field exactly where the first moment sum V_j W (x_j - x) vanishes.
+    // On a uniform lattice with h = 1.3 dx that moment is not zero off the lattice points:
+    // like the kernel sum itself (which is 1 to within about 1%, measured 0.990..1.010), it is
+    // about 1% of dx (measured 0.7%). Tolerance: 2% of the field's change over one spacing,
+    // |grad f| dx, and 2% on the kernel sum. A real error (wrong kernel, wrong volumes,
+    // missing normalisation, wall particles included) is far larger than that.
+    double worst_u = 0, worst_p = 0;
+    for (double x = 3 * dx; x <= L - 3 * dx; x += 0.37 * dx)
+        for (double y = 3 * dx; y <= H - 3 * dx; y += 0.41 * dx) {
+            const Sample q = s.at(x, y);
+            const auto e = linear(x, y);
+            worst_u = std::max({worst_u, std::abs(q.u - e[0]), std::abs(q.v - e[1])});
+            worst_p = std::max(worst_p, std::abs(q.p - e[2]));
+            CHECK(q.fill_fluid() == Approx(1).epsilon(0.02));
+        }
+    INFO("worst u error " << worst_u << " m/s, worst p error " << worst_p << " Pa");
+    CHECK(worst_u < 0.02 * 0.5 * dx);
+    CHECK(worst_p < 0.02 * 1000 * 9.81 * dx);
+
+    // The CLI writes a .vti and a .csv beside it with the same values.
+    const fs::path out = scratch("field.vti");
+    const auto r = run_cli("field " + dir.string() +
+                           " --time 0 --grid 0.005 --box "
+                           "0.03,0.03,0.17,0.07 -o " +
+                           out.string());
+    REQUIRE(r.code == 0);
+    CHECK(fs::exists(out));
+    fs::path csv = out;
+    csv.replace_extension(".csv");
+    const Table t = read_csv(csv);
+    REQUIRE(t.rows.size() == 29 * 9);
+    for (const auto& row : t.rows) {
+        const auto e = linear(row[0], row[1]);
+        CHECK(std::abs(row[t.column("u_m_s")] - e[0]) < 0.02 * 0.5 * dx);
+        CHECK(std::abs(row[t.column("pressure_Pa")] - e[2]) < 0.02 * 1000 * 9.81 * dx);
+    }
+}
+
+TEST_CASE("post: probe and gauge return the known values", "[post]") {
+    const fs::path dir = scratch("probe");
+    synth::write(dir, rectangle_run());
+    const Run run = open_run(dir);
+    const Table t = probe_table(run, {{0.1, 0.05}, {0.5, 0.05}}, {"pressure", "velocity"}, false);
+    REQUIRE(t.rows.size() == 2);
+    const auto e = linear(0.1, 0.05);
+    CHECK(t.rows[0][t.column("p0_u")] == Approx(e[0]).epsilon(1e-4));
+    CHECK(t.rows[0][t.column("p0_v")] == Approx(e[1]).margin(1e-5));
+    CHECK(t.rows[0][t.column("p0_pressure")] == Approx(e[2]).epsilon(1e-4));
+    CHECK(std::isnan(t.rows[0][t.column("p1_pressure")])); // in the air: no fluid within 2h
+    CHECK(t.rows[0][t.column("p1_kernel_sum")] == 0.0);
+
+    const Table g = gauge_table(run, {0.1, 0.5}, false);
+    CHECK(std::abs(g.rows[0][1] - H) < 0.5 * dx);
+    CHECK(std::isnan(g.rows[0][2]));
+}
+
+TEST_CASE("post: interface between two phases within 0.5 dx", "[post]") {
+    synth::Run r;
+    r.dx = dx;
+    r.h = 1.3 * dx;
+    r.phases = {"sediment", "water"};
+    r.rho0 = {1800, 1000};
+    const double hs = 0.04;
+    synth::Frame fr;
+    fr.particles = synth::lattice(
+        dx, 20, 40, [&](double, double y) { return y < hs; }, 0);
+    const auto w = synth::lattice(
+        dx, 20, 40, [&](double, double y) { return y > hs && y < H; }, 1);
+    fr.particles.insert(fr.particles.end(), w.begin(), w.end());
+    const auto walls = synth::tank_walls(dx, L + 0.1, 0.3);
+    fr.particles.insert(fr.particles.end(), walls.begin(), walls.end());
+    r.frames.push_back(fr);
+    const fs::path dir = scratch("interface");
+    synth::write(dir, r);
+    const Frame f = read_frame(open_run(dir).frames[0].file);
+    const auto lines = interface_of(f, 0, 1);
+    REQUIRE(lines.size() == 1);
+    double xmax = 0;
+    for (const auto& p : lines[0]) {
+        CHECK(std::abs(p[1] - hs) < 0.5 * dx);
+        xmax = std::max(xmax, p[0]);
+    }
+    CHECK(xmax > L - 3 * dx);
+    // the water surface of the same frame is at H, the sediment has none of its own on top
+    const auto surf = surface_of(f, 1);
+    REQUIRE(!surf.empty());
+    for (const auto& p : surf[0])
+        CHECK(distance_to_rectangle_top_and_side(p[0], p[1]) < 0.5 * dx + (p[1] < hs ? L : 0));
+}
+
+TEST_CASE("post: compare matches a hand-computed RMSE", "[post]") {
+    // run y = 2x on x = 0..3; reference (0.5, 1.5), (1.5, 3), (2.5, 5.5), (5, 1) [outside]
+    // errors -0.5, 0, -0.5: rmse = sqrt(0.5 / 3), max 0.5, rel 1/3, 0, 1/11
+    const Metrics m =
+        compare_curves({0, 1, 2, 3}, {0, 2, 4, 6}, {0.5, 1.5, 2.5, 5}, {1.5, 3, 5.5, 1});
+    CHECK(m.n == 3);
+    CHECK(m.n_outside == 1);
+    CHECK(m.rmse == Approx(std::sqrt(0.5 / 3)));
+    CHECK(m.max_abs == Approx(0.5));
+    CHECK(m.mean_rel == Approx((1.0 / 3 + 1.0 / 11) / 3));
+    CHECK(m.max_rel == Approx(1.0 / 3));
+    CHECK(m.run_peak_y == 6);
+    CHECK(m.run_peak_x == 3);
+    CHECK(m.ref_peak_y == 5.5);
+    CHECK(m.ref_peak_x == 2.5);
+
+    const fs::path curve = scratch("curve.csv"), ref = scratch("ref.csv"), json = scratch("m.json");
+    std::ofstream(curve) << "# a run curve\nT,Z\n0,0\n1,2\n2,4\n3,6\n";
+    std::ofstream(ref) << "# reference\n# columns: T, Z\nT,Z\n0.5,1.5\n1.5,3\n2.5,5.5\n5,1\n";
+    auto r = run_cli("compare --curve " + curve.string() + " --reference " + ref.string() +
+                     " --tolerance 0.5 --json " + json.string());
+    CHECK(r.code == 0);
+    std::ifstream in(json);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    CHECK_THAT(ss.str(), Catch::Contains("\"rmse\": 0.4082482905"));
+    CHECK_THAT(ss.str(), Catch::Contains("\"n\": 3"));
+    r = run_cli("compare --curve " + curve.string() + " --reference " + ref.string() +
+                " --tolerance 0.3");
+    CHECK(r.code == 1);
+}
+
+TEST_CASE("post: bad input exits with code 2 and names the file", "[post]") {
+    const fs::path dir = scratch("bad");
+    synth::write(dir, rectangle_run());
+    const fs::path out = scratch("bad_out.csv");
+    fs::remove(out);
+    const std::string o = " -o " + out.string();
+
+    SECTION("missing run folder") {
+        const auto r = run_cli("front " + dir.string() + "_nope" + o);
+        CHECK(r.code == 2);
+        CHECK_THAT(r.err, Catch::Contains("_nope"));
+    }
+    SECTION("run.pvd pointing at a missing frame") {
+        fs::remove(dir / "frames" / "particles_000001.vtu");
+        const auto r = run_cli("front " + dir.string() + o);
+        CHECK(r.code == 2);
+        CHECK_THAT(r.err,
+                   Catch::Contains("particles_000001.vtu") && Catch::Contains("does not exist"));
+    }
+    SECTION("truncated frame") {
+        const fs::path f = dir / "frames" / "particles_000001.vtu";
+        fs::resize_file(f, fs::file_size(f) / 2);
+        const auto r = run_cli("front " + dir.string() + o);
+        CHECK(r.code == 2);
+        CHECK_THAT(r.err, Catch::Contains("particles_000001.vtu"));
+    }
+    SECTION("foreign frame") {
+        std::ofstream(dir / "frames" / "particles_000001.vtu") << "hello, not VTK\n";
+        const auto r = run_cli("surface " + dir.string() + " --all" + o);
+        CHECK(r.code == 2);
+        CHECK_THAT(r.err, Catch::Contains("particles_000001.vtu") &&
+                              Catch::Contains("not a VTK XML file"));
+    }
+    SECTION("unknown phase") {
+        const auto r = run_cli("front " + dir.string() + " --phase mud" + o);
+        CHECK(r.code == 2);
+        CHECK_THAT(r.err, Catch::Contains("mud") && Catch::Contains("water"));
+    }
+    SECTION("bad reference row") {
+        const fs::path ref = scratch("badref.csv");
+        std::ofstream(ref) << "# ref\nT,Z\n0.1,1\n0.2,abc\n";
+        const auto r = run_cli("compare " + dir.string() + " --quantity front --reference " +
+                               ref.string() + " --json " + out.string());
+        CHECK(r.code == 2);
+        CHECK_THAT(r.err, Catch::Contains("badref.csv:4") && Catch::Contains("abc"));
+    }
+    SECTION("bad command line") {
+        CHECK(run_cli("front").code == 2);
+        CHECK(run_cli("nosuchcommand").code == 2);
+    }
+    CHECK(!fs::exists(out)); // never a half-written output
+}
+
+TEST_CASE("post: the CLI writes surface, probe, interface and paraview outputs", "[post]") {
+    const fs::path dir = scratch("cli");
+    synth::write(dir, rectangle_run());
+    const fs::path s = scratch("surface.csv"), p = scratch("probe.csv");
+    REQUIRE(run_cli("surface " + dir.string() + " --times 0.04 -o " + s.string()).code == 0);
+    const Table t = read_csv(s);
+    CHECK(t.names == std::vector<std::string>{"time_s", "line", "x_m", "y_m"});
+    CHECK(t.rows[0][0] == 0.0); // nearest frame to 0.04 s is the one at 0 s
+    bool said = false;
+    for (const auto& c : t.comments)
+        said = said || c.find("requested t = 0.04 s -> frame particles_000000.vtu") == 0;
+    CHECK(said);
+    REQUIRE(run_cli("probe " + dir.string() + " --gauge 0.1 -o " + p.string()).code == 0);
+    CHECK(read_csv(p).rows.size() == 2);
+    CHECK(run_cli("interface " + dir.string() + " --between water,water --all -o " + s.string())
+              .code == 2);
+    REQUIRE(run_cli("paraview " + dir.string()).code == 0);
+    std::ifstream in(dir / "view.py");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    CHECK_THAT(ss.str(), Catch::Contains("run.pvd") && Catch::Contains("'water'"));
+}
