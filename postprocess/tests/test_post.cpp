@@ -18,11 +18,19 @@ using namespace sedisph::post;
 
 namespace {
 
+// One scratch folder per test process, removed at exit.
+struct Scratch {
+    fs::path dir = fs::temp_directory_path() / ("sedisph_post_test_" + std::to_string(::getpid()));
+    ~Scratch() {
+        std::error_code ec;
+        fs::remove_all(dir, ec);
+    }
+};
+
 fs::path scratch(const std::string& name) {
-    const fs::path d =
-        fs::temp_directory_path() / ("sedisph_post_test_" + std::to_string(::getpid())) / name;
-    fs::create_directories(d.parent_path());
-    return d;
+    static Scratch s;
+    fs::create_directories(s.dir);
+    return s.dir / name;
 }
 
 constexpr double dx = 0.01, L = 0.2, H = 0.1;
