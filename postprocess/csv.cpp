@@ -1,5 +1,7 @@
 #include "csv.hpp"
 
+#include "io/atomic_file.hpp"
+
 #include "run_reader.hpp"
 
 #include <cerrno>
@@ -137,18 +139,10 @@ void write_atomically(const fs::path& target, const std::function<void(const fs:
     if (!fs::is_directory(dir))
         throw PostError(target.string() + ": cannot write, folder " + dir.string() +
                         " does not exist");
-    fs::path tmp = target;
-    tmp += ".tmp" + std::to_string(::getpid());
     try {
-        write(tmp);
-        std::error_code ec;
-        fs::rename(tmp, target, ec);
-        if (ec)
-            throw PostError(target.string() + ": cannot write (" + ec.message() + ")");
-    } catch (...) {
-        std::error_code ec;
-        fs::remove(tmp, ec);
-        throw;
+        io::write_atomically(target, write);
+    } catch (const io::WriteError& e) {
+        throw PostError(target.string() + ": cannot write (" + e.what() + ")");
     }
 }
 
