@@ -4,7 +4,7 @@ add_library(sedisph_atomic_file STATIC atomic_file.cpp)
 target_include_directories(sedisph_atomic_file PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_options(sedisph_atomic_file PRIVATE ${SEDISPH_WARNINGS})
 
-add_library(sedisph_io STATIC run.cpp scene_reader.cpp vtu_writer.cpp)
+add_library(sedisph_io STATIC run.cpp scene_reader.cpp sweep.cpp vtu_writer.cpp)
 target_link_libraries(sedisph_io PUBLIC sedisph_atomic_file sedisph_solver tomlplusplus::tomlplusplus
                       VTK::CommonCore VTK::CommonDataModel VTK::IOCore VTK::IOXML)
 target_compile_options(sedisph_io PRIVATE ${SEDISPH_WARNINGS})

@@ -2,6 +2,7 @@
 #include "run.hpp"
 #include "scene_reader.hpp"
 #include "solver/registry.hpp"
+#include "sweep.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -36,6 +37,8 @@ int main(int argc, char** argv) {
         "check", "Validate a scene, build its particles, and print the resolved scene");
     check->add_option("scene", scene_path, "Scene file (TOML)")->required();
     check->add_option("--set", sets, "Override a scene value (as for run)");
+    io::SweepOptions sweep_opt;
+    CLI::App* sweep = io::add_sweep_subcommand(app, sweep_opt);
 
     try {
         app.parse(argc, argv);
@@ -43,6 +46,8 @@ int main(int argc, char** argv) {
         const int rc = app.exit(e);
         return rc == 0 ? 0 : io::exit_bad_input;
     }
+    if (*sweep)
+        return io::run_sweep(sweep_opt);
 
     try {
         const io::LoadedScene scene = io::read_scene(scene_path, sets);

@@ -36,3 +36,12 @@ else()
            COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: pvpython not found; run scripts/install-deps.sh")
   set_tests_properties("paraview: pvpython opens run.pvd" PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED")
 endif()
+
+# `sedisph sweep` on a tiny tank (tests/sweep/): --list-commands, and a real 2-run sweep.
+add_test(NAME "sweep: --list-commands prints one runnable command per combination"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/sweep_test.sh $<TARGET_FILE:sedisph>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_list list)
+add_test(NAME "sweep: 2-run sweep writes sweep.csv, sweep.md and pareto.png"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/sweep_test.sh $<TARGET_FILE:sedisph>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_run run)
+

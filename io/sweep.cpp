@@ -1,0 +1,615 @@
+#include "sweep.hpp"
+
+#include "atomic_file.hpp"
+#include "run.hpp"
+#include "scene_reader.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cctype>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <spawn.h>
+#include <sstream>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+extern char** environ;
+
+namespace sedisph::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Metric {
+    std::string name;
+    std::vector<std::string> curve; // sedisph-post arguments, {run} = the run folder
+    std::string x_column, y_column;
+    fs::path reference;
+    std::string error = "rmse";
+};
+
+struct Vary {
+    std::string key;
+    std::vector<std::string> values;
+};
+
+struct Case {
+    std::string name;                               // r000, r001, ...
+    std::vector<std::string> values;                // one per Vary
+    std::vector<std::string> sets;                  // key=value
+    fs::path dir;                                   // SWEEP_DIR/runs/rNNN
+    std::vector<std::vector<std::string>> commands; // run, then the metric steps
+    int run_exit = -1;                              // -1: not run by this process
+    double process_seconds = NAN;
+    bool metric_failed = false;
+};
+
+const char* metric_keys[] = {"rmse", "max_abs", "mean_rel", "max_rel"};
+
+std::string trim(const std::string& s) {
+    const auto b = s.find_first_not_of(" \t");
+    const auto e = s.find_last_not_of(" \t");
+    return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+
+std::string shell_quote(const std::string& s) {
+    const bool plain = !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) ||
+               std::string("-_./=:,+@%").find(c) != std::string::npos;
+    });
+    if (plain)
+        return s;
+    std::string o = "'";
+    for (char c : s)
+        o += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return o + "'";
+}
+
+std::string join_command(const std::vector<std::string>& argv) {
+    std::string o;
+    for (const auto& a : argv)
+        o += (o.empty() ? "" : " ") + shell_quote(a);
+    return o;
+}
+
+std::string read_text(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream o;
+    o << in.rdbuf();
+    return o.str();
+}
+
+/// The value after "key": in a flat JSON object (summary.json, compare --json).
+std::optional<std::string> json_raw(const std::string& text, const std::string& key) {
+    const std::string k = "\"" + key + "\"";
+    auto pos = text.find(k);
+    if (pos == std::string::npos)
+        return std::nullopt;
+    pos = text.find(':', pos + k.size());
+    if (pos == std::string::npos)
+        return std::nullopt;
+    ++pos;
+    while (pos < text.size() && std::isspace(static_cast<unsigned char>(text[pos])))
+        ++pos;
+    if (pos < text.size() && text[pos] == '"') {
+        std::string s;
+        for (++pos; pos < text.size() && text[pos] != '"'; ++pos) {
+            if (text[pos] == '\\' && pos + 1 < text.size())
+                ++pos;
+            s += text[pos];
+        }
+        return s;
+    }
+    const auto end = text.find_first_of(",}\n", pos);
+    return trim(text.substr(pos, end - pos));
+}
+
+double json_number(const std::string& text, const std::string& key) {
+    const auto v = json_raw(text, key);
+    if (!v)
+        return NAN;
+    char* end = nullptr;
+    const double d = std::strtod(v->c_str(), &end);
+    return end != v->c_str() ? d : NAN;
+}
+
+std::string fmt(double v, int sig = 4) {
+    if (!std::isfinite(v))
+        return "nan";
+    char b[64];
+    std::snprintf(b, sizeof b, "%.*g", sig, v);
+    return b;
+}
+
+std::vector<Metric> read_expect(const fs::path& case_dir) {
+    const fs::path file = case_dir / "expect.toml";
+    toml::table doc;
+    try {
+        doc = toml::parse_file(file.string());
+    } catch (const toml::parse_error& e) {
+        const auto& b = e.source().begin;
+        throw std::runtime_error(file.string() + ":" + std::to_string(b.line) + ":" +
+                                 std::to_string(b.column) + ": " + std::string(e.description()));
+    }
+    std::vector<Metric> out;
+    const toml::array* arr = doc["metric"].as_array();
+    if (!arr || arr->empty())
+        throw std::runtime_error(file.string() + ": no [[metric]] table");
+    for (std::size_t k = 0; k < arr->size(); ++k) {
+        const toml::table* t = arr->get(k)->as_table();
+        const std::string where = file.string() + ": metric[" + std::to_string(k) + "]";
+        if (!t)
+            throw std::runtime_error(where + ": not a table");
+        Metric m;
+        for (const auto& [key, node] : *t) {
+            const std::string ks(key.str());
+            if (ks == "name" && node.is_string())
+                m.name = *node.value<std::string>();
+            else if (ks == "x_column" && node.is_string())
+                m.x_column = *node.value<std::string>();
+            else if (ks == "y_column" && node.is_string())
+                m.y_column = *node.value<std::string>();
+            else if (ks == "reference" && node.is_string())
+                m.reference = case_dir / *node.value<std::string>();
+            else if (ks == "error" && node.is_string())
+                m.error = *node.value<std::string>();
+            else if (ks == "description" && node.is_string())
+                ;
+            else if (ks == "curve" && node.is_array()) {
+                for (const auto& a : *node.as_array()) {
+                    if (!a.is_string())
+                        throw std::runtime_error(where + ".curve: strings expected");
+                    m.curve.push_back(*a.value<std::string>());
+                }
+            } else
+                throw std::runtime_error(where + "." + ks +
+                                         ": unknown key or wrong type (known: name, description, "
+                                         "curve, x_column, y_column, reference, error)");
+        }
+        if (m.name.empty() || m.curve.empty() || m.reference.empty())
+            throw std::runtime_error(where + ": name, curve and reference are required");
+        if (std::find(std::begin(metric_keys), std::end(metric_keys), m.error) ==
+            std::end(metric_keys))
+            throw std::runtime_error(where + ".error: \"" + m.error +
+                                     "\" is not rmse, max_abs, mean_rel or max_rel");
+        if (!fs::exists(m.reference))
+            throw std::runtime_error(where + ".reference: " + m.reference.string() +
+                                     " does not exist");
+        out.push_back(std::move(m));
+    }
+    return out;
+}
+
+/// Run argv with stdout and stderr appended to log; the exit code (128 + signal).
+int spawn_wait(const std::vector<std::string>& argv, const fs::path& log) {
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    posix_spawn_file_actions_adddup2(&fa, 1, 2);
+    std::vector<char*> args;
+    for (const auto& a : argv)
+        args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    pid_t pid = 0;
+    const int rc = posix_spawn(&pid, args[0], &fa, nullptr, args.data(), environ);
+    posix_spawn_file_actions_destroy(&fa);
+    if (rc != 0)
+        return 127;
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0)
+        if (errno != EINTR)
+            return 127;
+    if (WIFEXITED(status))
+        return WEXITSTATUS(status);
+    return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : 127;
+}
+
+fs::path self_dir() {
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    return ec ? fs::path(".") : exe.parent_path();
+}
+
+// The Pareto figure: the headline error against wall time, the front joined.
+const char* pareto_py =
+    R"PY(# Written by `sedisph sweep`: the Pareto figure of sweep.csv (error against wall time).
+# Usage: /usr/bin/python3 pareto.py sweep.csv pareto.png
+import csv, os, sys
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import matplotlib.ticker
+
+src, out = sys.argv[1], sys.argv[2]
+rows = [r for r in csv.DictReader(open(src)) if r["error"] not in ("", "nan")]
+first = open(src).readline().strip().split(",")
+vary = first[1:first.index("status")]
+fig, ax = plt.subplots(figsize=(7, 4.5))
+t = [float(r["wall_seconds"]) for r in rows]
+e = [float(r["error"]) for r in rows]
+front = [r["pareto"] == "1" for r in rows]
+ax.scatter(t, e, c=["C3" if f else "C0" for f in front], zorder=3)
+for r, ti, ei in zip(rows, t, e):
+    label = ", ".join(f"{k.split('.')[-1]}={r[k]}" for k in vary)
+    ax.annotate(label, (ti, ei), fontsize=7, xytext=(4, 3), textcoords="offset points")
+pf = sorted((ti, ei) for ti, ei, f in zip(t, e, front) if f)
+if pf:
+    ax.plot([p[0] for p in pf], [p[1] for p in pf], "C3--", lw=1, label="Pareto front")
+    ax.legend()
+ax.set_xscale("log")
+ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+ax.set_xlabel("wall time [s]")
+name = rows[0]["error_name"] if rows else "error"
+ax.set_ylabel(name)
+title = os.path.join(os.path.dirname(os.path.abspath(src)), "title.txt")
+if os.path.exists(title):
+    ax.set_title(open(title).read().strip(), fontsize=7)
+ax.grid(True, which="both", alpha=0.3)
+fig.tight_layout()
+fig.savefig(out, dpi=120)
+)PY";
+
+} // namespace
+
+std::vector<std::string> split_values(const std::string& list) {
+    std::vector<std::string> out;
+    std::string cur;
+    int depth = 0;
+    char quote = 0;
+    for (char c : list) {
+        if (quote) {
+            if (c == quote)
+                quote = 0;
+        } else if (c == '"' || c == '\'') {
+            quote = c;
+        } else if (c == '[' || c == '{') {
+            ++depth;
+        } else if (c == ']' || c == '}') {
+            --depth;
+        } else if (c == ',' && depth == 0) {
+            out.push_back(trim(cur));
+            cur.clear();
+            continue;
+        }
+        cur += c;
+    }
+    out.push_back(trim(cur));
+    return out;
+}
+
+CLI::App* add_sweep_subcommand(CLI::App& app, SweepOptions& o) {
+    CLI::App* s = app.add_subcommand(
+        "sweep", "Run every combination of --vary values as its own `sedisph run`, measure each "
+                 "against the case's reference (expect.toml), and write sweep.csv, sweep.md and "
+                 "pareto.png (docs/speed-accuracy.md)");
+    s->add_option("scene", o.scene, "Scene file (TOML)")->required();
+    s->add_option("--vary", o.vary,
+                  "key=v1,v2,... (repeatable; every combination is run; values are TOML as "
+                  "for run --set, commas inside [] or quotes do not split)")
+        ->required();
+    s->add_option("-o,--output", o.out_dir, "Sweep folder (runs/rNNN, sweep.csv, ...)")->required();
+    s->add_option("--jobs", o.jobs, "Runs at the same time (default 1)")->check(CLI::Range(1, 256));
+    s->add_option("--threads", o.threads, "--threads of each run (default: all cores)")
+        ->check(CLI::Range(1, 1024));
+    s->add_option("--metrics", o.metrics_dir,
+                  "Case folder holding expect.toml (default: the scene's folder, if it has one)");
+    s->add_option("--python", o.python, "Python with matplotlib for pareto.png")
+        ->capture_default_str();
+    s->add_flag("--list-commands", o.list_commands,
+                "Print one shell command per run (run + metrics) and run nothing; afterwards "
+                "`sedisph sweep ... --collect` writes the tables");
+    s->add_flag("--collect", o.collect, "Run nothing: tabulate the runs already in the folder");
+    s->add_flag("--overwrite", o.overwrite, "Pass --overwrite to every run");
+    s->footer("Example: sedisph sweep cases/hydrostatic/scene.toml --vary discretisation.dx=0.04,"
+              "0.02 --vary time.cfl=0.1,0.2 -o runs/sweep_hs --jobs 1");
+    return s;
+}
+
+int run_sweep(const SweepOptions& o) {
+    // Parse the axes and check every combination before anything runs.
+    std::vector<Vary> axes;
+    for (const auto& v : o.vary) {
+        const auto eq = v.find('=');
+        if (eq == std::string::npos || eq == 0 || eq + 1 == v.size()) {
+            std::cerr << "error: --vary " << v << ": expected key=v1,v2,...\n";
+            return exit_bad_input;
+        }
+        Vary a{trim(v.substr(0, eq)), split_values(v.substr(eq + 1))};
+        for (const auto& x : a.values)
+            if (x.empty()) {
+                std::cerr << "error: --vary " << v << ": empty value\n";
+                return exit_bad_input;
+            }
+        for (const auto& b : axes)
+            if (b.key == a.key) {
+                std::cerr << "error: --vary " << a.key << " given twice\n";
+                return exit_bad_input;
+            }
+        axes.push_back(std::move(a));
+    }
+    std::size_t total = 1;
+    for (const auto& a : axes)
+        total *= a.values.size();
+
+    const fs::path scene_path = fs::absolute(o.scene);
+    const fs::path out = fs::absolute(o.out_dir);
+    std::vector<Metric> metrics;
+    try {
+        const fs::path case_dir =
+            o.metrics_dir.empty() ? scene_path.parent_path() : fs::absolute(o.metrics_dir);
+        if (!o.metrics_dir.empty() || fs::exists(case_dir / "expect.toml"))
+            metrics = read_expect(case_dir);
+    } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return exit_bad_input;
+    }
+
+    const fs::path bin = self_dir();
+    const std::string sedisph = (bin / "sedisph").string();
+    const std::string post = (bin / "sedisph-post").string();
+    std::vector<Case> cases(total);
+    for (std::size_t k = 0; k < total; ++k) {
+        Case& c = cases[k];
+        char name[32];
+        std::snprintf(name, sizeof name, "r%03zu", k);
+        c.name = name;
+        c.dir = out / "runs" / c.name;
+        std::size_t rest = k;
+        c.values.resize(axes.size());
+        for (std::size_t a = axes.size(); a-- > 0;) { // the last axis varies fastest
+            c.values[a] = axes[a].values[rest % axes[a].values.size()];
+            rest /= axes[a].values.size();
+        }
+        for (std::size_t a = 0; a < axes.size(); ++a)
+            c.sets.push_back(axes[a].key + "=" + c.values[a]);
+        try {
+            (void)build_checked(read_scene(scene_path.string(), c.sets));
+        } catch (const SceneError& e) {
+            std::cerr << "error: " << c.name << ": " << e.what() << "\n";
+            return exit_bad_input;
+        }
+        std::vector<std::string> run{sedisph, "run",          scene_path.string(),
+                                     "-o",    c.dir.string(), "-q"};
+        if (o.overwrite)
+            run.emplace_back("--overwrite");
+        if (o.threads > 0) {
+            run.emplace_back("--threads");
+            run.push_back(std::to_string(o.threads));
+        }
+        for (const auto& s : c.sets) {
+            run.emplace_back("--set");
+            run.push_back(s);
+        }
+        c.commands.push_back(run);
+        for (const Metric& m : metrics) {
+            const std::string csv = (c.dir / ("metric_" + m.name + ".csv")).string();
+            std::vector<std::string> curve{post, "-q"};
+            for (const auto& a : m.curve)
+                curve.push_back(a == "{run}" ? c.dir.string() : a);
+            curve.insert(curve.end(), {"-o", csv});
+            c.commands.push_back(curve);
+            std::vector<std::string> cmp{post, "-q",          "compare",           "--curve",
+                                         csv,  "--reference", m.reference.string()};
+            if (!m.x_column.empty())
+                cmp.insert(cmp.end(), {"--x-column", m.x_column});
+            if (!m.y_column.empty())
+                cmp.insert(cmp.end(), {"--y-column", m.y_column});
+            cmp.insert(cmp.end(), {"--json", (c.dir / ("metric_" + m.name + ".json")).string()});
+            c.commands.push_back(cmp);
+        }
+    }
+
+    if (o.list_commands) {
+        for (const Case& c : cases) {
+            std::string line;
+            for (const auto& cmd : c.commands)
+                line += (line.empty() ? "" : " && ") + join_command(cmd);
+            std::cout << line << "\n";
+        }
+        return exit_ok;
+    }
+
+    std::error_code ec;
+    fs::create_directories(out / "logs", ec);
+    if (ec) {
+        std::cerr << "error: cannot create " << (out / "logs").string() << ": " << ec.message()
+                  << "\n";
+        return exit_io;
+    }
+
+    if (!o.collect) {
+        std::atomic<std::size_t> next{0};
+        std::mutex print;
+        auto worker = [&] {
+            for (std::size_t k; (k = next.fetch_add(1)) < cases.size();) {
+                Case& c = cases[k];
+                const fs::path log = out / "logs" / (c.name + ".log");
+                fs::remove(log, ec);
+                const auto t0 = std::chrono::steady_clock::now();
+                c.run_exit = spawn_wait(c.commands[0], log);
+                c.process_seconds =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                // Metrics of a faulted run still measure the valid frames it wrote.
+                if (c.run_exit == exit_ok || c.run_exit == exit_fault)
+                    for (std::size_t s = 1; s < c.commands.size(); ++s)
+                        if (spawn_wait(c.commands[s], log) != 0)
+                            c.metric_failed = true;
+                std::lock_guard lock(print);
+                std::cout << "sweep: " << c.name << " (" << k + 1 << "/" << cases.size() << ")";
+                for (const auto& s : c.sets)
+                    std::cout << " " << s;
+                std::cout << ": exit " << c.run_exit << ", " << fmt(c.process_seconds, 3) << " s"
+                          << (c.metric_failed ? ", metric failed (see logs/" + c.name + ".log)"
+                                              : "")
+                          << std::endl;
+            }
+        };
+        std::vector<std::thread> pool;
+        for (int j = 0; j < std::min<int>(o.jobs, static_cast<int>(cases.size())); ++j)
+            pool.emplace_back(worker);
+        for (auto& t : pool)
+            t.join();
+    }
+
+    // Tabulate from the run folders (so --collect and a live sweep give the same table).
+    struct Row {
+        std::string status;
+        double wall = NAN, psps = NAN, rss = NAN, particles = NAN, steps = NAN, nb = NAN,
+               out_frac = NAN;
+        std::vector<std::array<double, 5>> m; // rmse, max_abs, mean_rel, max_rel, n
+        double error = NAN;
+        bool pareto = false;
+    };
+    std::vector<Row> rows(cases.size());
+    bool all_ok = true;
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+        const Case& c = cases[k];
+        Row& r = rows[k];
+        const fs::path sj = c.dir / "summary.json";
+        if (fs::exists(sj)) {
+            const std::string s = read_text(sj);
+            r.status = json_raw(s, "status").value_or("?");
+            r.wall = json_number(s, "wall_seconds");
+            r.psps = json_number(s, "particle_steps_per_second");
+            r.rss = json_number(s, "peak_rss_bytes");
+            r.particles = json_number(s, "particles");
+            r.steps = json_number(s, "steps");
+            r.nb = json_number(s, "mean_neighbours");
+            r.out_frac = json_number(s, "output_fraction");
+        } else {
+            r.status = c.run_exit >= 0 ? "exit " + std::to_string(c.run_exit) : "missing";
+        }
+        if (r.status != "completed" || c.metric_failed)
+            all_ok = false;
+        for (std::size_t mi = 0; mi < metrics.size(); ++mi) {
+            std::array<double, 5> v{NAN, NAN, NAN, NAN, NAN};
+            const fs::path mj = c.dir / ("metric_" + metrics[mi].name + ".json");
+            if (fs::exists(mj)) {
+                const std::string s = read_text(mj);
+                for (int q = 0; q < 4; ++q)
+                    v[static_cast<std::size_t>(q)] = json_number(s, metric_keys[q]);
+                v[4] = json_number(s, "n");
+            } else if (!metrics.empty()) {
+                all_ok = false;
+            }
+            r.m.push_back(v);
+        }
+        if (!metrics.empty()) {
+            const auto* it =
+                std::find(std::begin(metric_keys), std::end(metric_keys), metrics[0].error);
+            r.error = r.m[0][static_cast<std::size_t>(it - std::begin(metric_keys))];
+        }
+    }
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        if (!std::isfinite(rows[i].error) || !std::isfinite(rows[i].wall) ||
+            rows[i].status != "completed")
+            continue;
+        bool dominated = false;
+        for (std::size_t j = 0; j < rows.size() && !dominated; ++j)
+            dominated = j != i && rows[j].status == "completed" && rows[j].wall <= rows[i].wall &&
+                        rows[j].error <= rows[i].error &&
+                        (rows[j].wall < rows[i].wall || rows[j].error < rows[i].error);
+        rows[i].pareto = !dominated;
+    }
+
+    const std::string error_name = metrics.empty() ? "" : metrics[0].name + "_" + metrics[0].error;
+    std::ostringstream csv, md;
+    csv << "run";
+    for (const auto& a : axes)
+        csv << "," << a.key;
+    csv << ",status,particles,steps,wall_seconds,particle_steps_per_second,peak_rss_bytes,"
+           "mean_neighbours,output_fraction";
+    for (const auto& m : metrics)
+        for (const char* q : {"rmse", "max_abs", "mean_rel", "max_rel", "n"})
+            csv << "," << m.name << "_" << q;
+    csv << ",error_name,error,pareto\n";
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+        const Row& r = rows[k];
+        csv << cases[k].name;
+        for (const auto& v : cases[k].values)
+            csv << "," << (v.find_first_of(",\"") == std::string::npos ? v : "\"" + v + "\"");
+        csv << "," << r.status << "," << fmt(r.particles, 10) << "," << fmt(r.steps, 10) << ","
+            << fmt(r.wall, 6) << "," << fmt(r.psps, 6) << "," << fmt(r.rss, 10) << ","
+            << fmt(r.nb, 4) << "," << fmt(r.out_frac, 3);
+        for (const auto& m : r.m)
+            for (double v : m)
+                csv << "," << fmt(v, 6);
+        csv << "," << error_name << "," << fmt(r.error, 6) << "," << (r.pareto ? 1 : 0) << "\n";
+    }
+
+    std::string cmdline = "sedisph sweep " + shell_quote(o.scene);
+    for (const auto& v : o.vary)
+        cmdline += " --vary " + shell_quote(v);
+    cmdline += " -o " + shell_quote(o.out_dir);
+    md << "Sweep of `" << o.scene << "`: `" << cmdline << "`. Wall time and throughput from each "
+       << "run's summary.json (" << (o.threads > 0 ? std::to_string(o.threads) : "all")
+       << " thread(s) per run, " << o.jobs << " run(s) at a time).";
+    if (!metrics.empty())
+        md << " Error: `" << error_name << "` (sedisph-post compare against "
+           << metrics[0].reference.filename().string() << ").";
+    md << " P: on the Pareto front (no other run is both faster and more accurate).\n\n|";
+    for (const auto& a : axes)
+        md << " " << a.key << " |";
+    md << " status | particles | steps | wall [s] | particle-steps/s | peak RSS [MB] |";
+    for (const auto& m : metrics)
+        md << " " << m.name << " " << m.error << " | " << m.name << " max_rel |";
+    md << " P |\n|";
+    for (std::size_t i = 0; i < axes.size() + 6 + 2 * metrics.size() + 1; ++i)
+        md << "---|";
+    md << "\n";
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+        const Row& r = rows[k];
+        md << "|";
+        for (const auto& v : cases[k].values)
+            md << " " << v << " |";
+        md << " " << r.status << " | " << fmt(r.particles, 10) << " | " << fmt(r.steps, 10) << " | "
+           << fmt(r.wall, 3) << " | " << fmt(r.psps, 3) << " | " << fmt(r.rss / 1e6, 3) << " |";
+        for (std::size_t mi = 0; mi < metrics.size(); ++mi) {
+            const auto* it =
+                std::find(std::begin(metric_keys), std::end(metric_keys), metrics[mi].error);
+            const double e = r.m[mi][static_cast<std::size_t>(it - std::begin(metric_keys))];
+            md << " " << fmt(e, 3) << " | " << fmt(100 * r.m[mi][3], 3) << " % |";
+        }
+        md << " " << (r.pareto ? "P" : "") << " |\n";
+    }
+    try {
+        write_text_atomically(out / "sweep.csv", csv.str());
+        write_text_atomically(out / "sweep.md", md.str());
+        write_text_atomically(out / "pareto.py", pareto_py);
+        write_text_atomically(out / "title.txt", cmdline + "\n");
+    } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return exit_io;
+    }
+    if (!metrics.empty()) {
+        const int rc = spawn_wait({o.python, (out / "pareto.py").string(),
+                                   (out / "sweep.csv").string(), (out / "pareto.png").string()},
+                                  out / "logs" / "pareto.log");
+        if (rc != 0) {
+            std::cerr << "error: the Pareto figure failed (" << o.python << " exit " << rc
+                      << "; see " << (out / "logs" / "pareto.log").string() << ")\n";
+            return exit_io;
+        }
+    }
+    std::cout << "sweep: " << cases.size() << " run(s) -> " << (out / "sweep.csv").string()
+              << ", sweep.md" << (metrics.empty() ? "" : ", pareto.png") << std::endl;
+    return all_ok ? exit_ok : exit_fault;
+}
+
+} // namespace sedisph::io

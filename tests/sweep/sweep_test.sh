@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# `sedisph sweep` end to end on a tiny tank (tests/sweep/tiny): --list-commands prints one
+# runnable command per combination and runs nothing; a real 2-run sweep writes
+# sweep.csv, sweep.md and pareto.png with the varied values, throughput, memory and the
+# expect.toml metric of every run; --collect rebuilds the same table from the folders.
+# Usage: sweep_test.sh BIN/sedisph SOURCE_DIR WORK_DIR list|run
+set -euo pipefail
+bin=$1 src=$2 work=$3 mode=$4
+scene=$src/tests/sweep/tiny/scene.toml
+rm -rf "$work" && mkdir -p "$work"
+case $mode in
+list)
+    "$bin" sweep "$scene" --vary discretisation.dx=0.01,0.005 --vary "time.cfl=0.1,0.2,0.3" \
+        --vary "physics.gravity=[0,-9.81]" -o "$work/s" --list-commands > "$work/cmds.txt"
+    cat "$work/cmds.txt"
+    [[ $(wc -l < "$work/cmds.txt") == 6 ]] || { echo "expected 6 commands"; exit 1; }
+    [[ ! -e $work/s ]] || { echo "--list-commands created the sweep folder"; exit 1; }
+    grep -q -- "--set discretisation.dx=0.005 --set time.cfl=0.3 --set 'physics.gravity=\[0,-9.81\]'" \
+        "$work/cmds.txt" || { echo "last combination missing or misquoted"; exit 1; }
+    grep -q "sedisph-post -q probe" "$work/cmds.txt"
+    grep -q "compare --curve" "$work/cmds.txt"
+    # Each line runs as it is (the first one, here).
+    bash -c "$(head -1 "$work/cmds.txt")"
+    [[ -s $work/s/runs/r000/metric_pressure.json ]]
+    # A bad value is rejected before anything runs.
+    if "$bin" sweep "$scene" --vary time.cfl=0.2,7 -o "$work/bad" 2> "$work/err.txt"; then
+        echo "accepted time.cfl=7"; exit 1
+    fi
+    grep -q "time.cfl" "$work/err.txt"
+    [[ ! -e $work/bad ]]
+    echo "list-commands OK" ;;
+run)
+    "$bin" sweep "$scene" --vary discretisation.dx=0.01,0.005 -o "$work/s" --jobs 2 --threads 1
+    s=$work/s
+    for f in sweep.csv sweep.md pareto.png pareto.py runs/r000/summary.json runs/r001/metric_pressure.json; do
+        [[ -s $s/$f ]] || { echo "missing $f"; exit 1; }
+    done
+    cat "$s/sweep.csv"
+    head -1 "$s/sweep.csv" | grep -q "^run,discretisation.dx,status,particles,steps,wall_seconds,particle_steps_per_second,peak_rss_bytes"
+    [[ $(grep -c ",completed," "$s/sweep.csv") == 2 ]] || { echo "not 2 completed runs"; exit 1; }
+    grep -q "^r001,0.005,completed" "$s/sweep.csv"
+    # The metric is finite and small (a still tank: within 5 % of rho g (H - y)).
+    /usr/bin/python3 - "$s/sweep.csv" << 'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+for r in rows:
+    e = float(r["error"])
+    assert r["error_name"] == "pressure_mean_rel", r["error_name"]
+    assert 0 <= e < 0.05, e
+    assert float(r["particle_steps_per_second"]) > 0 and float(r["peak_rss_bytes"]) > 1e6
+assert any(r["pareto"] == "1" for r in rows)
+print("metrics", [r["error"] for r in rows])
+PY
+    grep -q "| discretisation.dx |" "$s/sweep.md"
+    cp "$s/sweep.csv" "$work/first.csv"
+    "$bin" sweep "$scene" --vary discretisation.dx=0.01,0.005 -o "$s" --collect
+    cmp "$s/sweep.csv" "$work/first.csv"
+    echo "sweep OK" ;;
+esac
