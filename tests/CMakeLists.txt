@@ -45,3 +45,19 @@ add_test(NAME "sweep: 2-run sweep writes sweep.csv, sweep.md and pareto.png"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/sweep_test.sh $<TARGET_FILE:sedisph>
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_run run)
 
+
+# `sedisph sweep` on a tiny tank (tests/sweep/): --list-commands, and a real 2-run sweep.
+add_test(NAME "sweep: --list-commands prints one runnable command per combination"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/sweep_test.sh $<TARGET_FILE:sedisph>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_list list)
+add_test(NAME "sweep: 2-run sweep writes sweep.csv, sweep.md and pareto.png"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/sweep_test.sh $<TARGET_FILE:sedisph>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_run run)
+
+# Stability at the extremes (docs/stability.md): one coarse, short run per row.
+foreach(_row dx_a8 cfl_0.05 cfl_0.5 cfl_1.0 c0_5x c0_40x still_tank_10k leaves_domain
+        cfl_1.5_rejected dt_floor_fault)
+  add_test(NAME "stability: ${_row}"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stability/stability.sh $<TARGET_FILE:sedisph>
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/stability ${_row})
+endforeach()

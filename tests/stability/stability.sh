@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# One row of the stability table (docs/stability.md): a coarse, short run of a case at an
+# extreme setting through `sedisph run --set ...`, then check_run.py on its run folder
+# (status, no NaN, no wall penetration, mass conserved, energy bounded), or, for the rows
+# that must fail, the exit code and the message.
+# Usage: stability.sh BIN/sedisph SOURCE_DIR WORK_DIR ROW
+#   ROW: dx_a8 | cfl_0.05 | cfl_0.5 | cfl_1.0 | c0_5x | c0_40x | still_tank_10k |
+#        still_tank_100k | leaves_domain | cfl_1.5_rejected | dt_floor_fault
+set -euo pipefail
+bin=$1 src=$2 work=$3 row=$4
+post=$(dirname "$bin")/sedisph-post
+py=/usr/bin/python3
+check=$src/tests/stability/check_run.py
+mm=$src/cases/dambreak_martin_moyce/scene.toml
+hs=$src/cases/hydrostatic/scene.toml
+run=$work/$row
+mkdir -p "$work"
+a=0.05715
+# Martin & Moyce, coarse (a/20) and short (0.1 s: T = 1.85, the surge well under way).
+mm_short=(--set discretisation.dx=0.0028575 --set time.end=0.1 --set time.output_interval=0.01)
+# The tank's wall lines x = 0, y = 0, x = 0.46; the centre of mass can drop at most a.
+mm_check=(--box 0,0,0.46 --energy-bound $a)
+# Still tank: KE below 1e-4 M g H, speeds below 0.05 m/s (2 % of sqrt(g H), 0.2 % of
+# c0), pressure at (0.5, 0.05) within 1 % of its start, walls x = 0, y = 0, x = 1.
+hs_check=(--box 0,0,1.0 --energy-bound 5e-5 --speed-bound 0.05 --pressure-probe-drift 0.01)
+
+case $row in
+dx_a8) # 8 particles across the column
+    "$bin" run "$mm" -o "$run" --overwrite -q --set discretisation.dx=$($py -c "print($a/8)") \
+        --set time.end=0.15 --set time.output_interval=0.01
+    $py "$check" "$run" "${mm_check[@]}" ;;
+cfl_0.05 | cfl_0.5 | cfl_1.0) # 0.05: 0.05 s only (10x the steps of 0.5)
+    end=0.1
+    [[ $row == cfl_0.05 ]] && end=0.05
+    "$bin" run "$mm" -o "$run" --overwrite -q "${mm_short[@]}" --set time.cfl=${row#cfl_} \
+        --set time.end=$end
+    $py "$check" "$run" "${mm_check[@]}" ;;
+c0_5x | c0_40x) # c0 = factor x the expected speed phase[0].max_speed = 2.5 m/s
+    f=${row#c0_}
+    end=0.1
+    [[ $row == c0_40x ]] && end=0.05 # 4x the steps of c0 = 10x
+    "$bin" run "$mm" -o "$run" --overwrite -q "${mm_short[@]}" --set "phase[0].c0_factor=${f%x}" \
+        --set time.end=$end
+    $py "$check" "$run" "${mm_check[@]}" ;;
+still_tank_10k | still_tank_100k) # dt ~ 0.2 h / c0 = 2.73e-4 s: 10k steps ~ 2.73 s
+    n=${row#still_tank_}
+    n=${n%k}
+    end=$($py -c "print(round($n * 1000 * 2.727e-4, 2))")
+    "$bin" run "$hs" -o "$run" --overwrite -q --set time.end="$end" \
+        --set time.output_interval=$($py -c "print($end / 20)")
+    "$post" -q probe "$run" --at "0.5,0.05;0.5,0.25" --fields pressure -o "$run/probe.csv"
+    $py "$check" "$run" "${hs_check[@]}"
+    steps=$(grep -o '"steps": [0-9]*' "$run/summary.json" | grep -o '[0-9]*$')
+    echo "info steps $steps (target $((n * 1000)))"
+    [[ $steps -ge $((n * 900)) ]] ;;
+leaves_domain) # the bed stops at x = 0.2: water falls off it and out of the domain
+    "$bin" run "$mm" -o "$run" --overwrite -q --set discretisation.dx=0.0028575 \
+        --set time.end=0.24 --set time.output_interval=0.02 \
+        --set "wall[0].points=[[0.0,0.18],[0.0,0.0],[0.2,0.0]]"
+    $py "$check" "$run" --mass-removed --energy-bound 0.08 ;;
+cfl_1.5_rejected) # outside the scene's range 0.001 - 1: exit 2, named key, nothing written
+    set +e
+    "$bin" run "$mm" -o "$run" -q "${mm_short[@]}" --set time.cfl=1.5 2> "$run.err"
+    rc=$?
+    set -e
+    cat "$run.err"
+    [[ $rc == 2 ]] || { echo "FAIL exit code $rc, expected 2 (bad input)"; exit 1; }
+    grep -q 'time.cfl' "$run.err" || { echo "FAIL message does not name time.cfl"; exit 1; }
+    [[ ! -e $run ]] || { echo "FAIL $run was written"; exit 1; }
+    echo "ok   rejected before running, exit 2" ;;
+dt_floor_fault) # the step the flow needs (~3.4e-5 s) is below dt_min: a fault at step 1
+    set +e
+    "$bin" run "$mm" -o "$run" --overwrite -q "${mm_short[@]}" --set time.dt_min=1e-4 \
+        2> "$run.err"
+    rc=$?
+    set -e
+    cat "$run.err"
+    [[ $rc == 1 ]] || { echo "FAIL exit code $rc, expected 1 (fault)"; exit 1; }
+    grep -q '"status": "fault"' "$run/summary.json"
+    grep -q 'fell below the floor dt_min' "$run.err" || { echo "FAIL message unclear"; exit 1; }
+    grep -q '"steps": 0' "$run/summary.json" || { echo "FAIL not at the first step"; exit 1; }
+    [[ $(grep -c "<DataSet" "$run/run.pvd") == 1 ]] # frame 0 stays valid
+    echo "ok   fails at the first step with exit 1, frame 0 kept" ;;
+*)
+    echo "unknown row $row" >&2
+    exit 2 ;;
+esac
