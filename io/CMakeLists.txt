@@ -8,6 +8,8 @@ add_library(sedisph_io STATIC run.cpp scene_reader.cpp sweep.cpp vtu_writer.cpp)
 target_link_libraries(sedisph_io PUBLIC sedisph_atomic_file sedisph_solver tomlplusplus::tomlplusplus
                       VTK::CommonCore VTK::CommonDataModel VTK::IOCore VTK::IOXML)
 target_compile_options(sedisph_io PRIVATE ${SEDISPH_WARNINGS})
+# Checkpoints for `sedisph resume` (docs/reliability.md).
+target_sources(sedisph_io PRIVATE checkpoint.cpp)
 target_compile_definitions(sedisph_io PRIVATE SEDISPH_GIT_REVISION="${SEDISPH_GIT_REVISION}")
 
 add_executable(sedisph sedisph_main.cpp)

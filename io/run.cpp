@@ -1,6 +1,7 @@
 #include "run.hpp"
 
 #include "atomic_file.hpp"
+#include "checkpoint.hpp"
 #include "solver/simulation.hpp"
 #include "vtu_writer.hpp"
 
@@ -14,8 +15,10 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -89,7 +92,8 @@ void prepare_folder(const fs::path& dir, bool overwrite) {
             throw WriteError("refusing to overwrite " + dir.string() +
                              ": it does not look like a run folder (no run.pvd)");
         if (!empty) {
-            for (const char* name : {"run.pvd", "scene.resolved.toml", "log.csv", "summary.json"})
+            for (const char* name :
+                 {"run.pvd", "scene.resolved.toml", "log.csv", "summary.json", "checkpoint.bin"})
                 fs::remove(dir / name);
             fs::remove_all(dir / "frames");
         }
@@ -100,11 +104,345 @@ void prepare_folder(const fs::path& dir, bool overwrite) {
         throw WriteError("cannot create run folder " + dir.string() + ": " + ec.message());
 }
 
+constexpr const char* checkpoint_name = "checkpoint.bin";
+constexpr const char* log_header =
+    "time,dt,dt_limit,step,fluid_particles,removed,kinetic_energy,max_speed,total_mass,"
+    "min_density_ratio,max_density_ratio,wall_seconds\n";
+
+/// The scene as written to scene.resolved.toml: the builder's choices made explicit.
+SceneSpec resolve_built(const SceneSpec& spec, const Simulation& sim) {
+    SceneSpec resolved = spec;
+    resolved.wall_spacing = sim.built().wall_spacing;
+    if (resolved.boundary == BoundaryKind::dynamic)
+        resolved.wall_layers = sim.built().wall_layers;
+    if (resolved.boundary == BoundaryKind::repulsive)
+        resolved.still_water_level = sim.built().still_water_level;
+    return resolved;
+}
+
+/// What a checkpoint must agree with: the resolved scene except time.end (which resume
+/// may extend) and the provenance.
+std::uint64_t scene_fingerprint(SceneSpec s) {
+    s.end_time = 0;
+    const std::string t = resolved_toml(s, "");
+    return fnv1a64(t.data(), t.size());
+}
+
+/// The first fluid particle (in index order) whose rho/rho0 is outside the scene's limits.
+std::optional<StateFault> density_fault(const Simulation& sim) {
+    const Particles& P = sim.particles();
+    const SceneSpec& sc = sim.scene();
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        if (P.kind[i] != Kind::fluid)
+            continue;
+        const real r = P.rho[i] / sc.phases[P.phase[i]].rho0;
+        if (r > sc.max_density_ratio)
+            return StateFault{P.id[i],
+                              "density ratio rho/rho0 above limits.max_density_ratio = " +
+                                  num(sc.max_density_ratio) + ":",
+                              r,
+                              {P.x[i], P.y[i]}};
+        if (r < sc.min_density_ratio)
+            return StateFault{P.id[i],
+                              "density ratio rho/rho0 below limits.min_density_ratio = " +
+                                  num(sc.min_density_ratio) + ":",
+                              r,
+                              {P.x[i], P.y[i]}};
+    }
+    return std::nullopt;
+}
+
+/// Which particle sets the smallest step (for a dt_min fault): the rates of the current
+/// state, without advancing it.
+std::string limiting_particle(Simulation& sim) {
+    const Rates& r = sim.compute_rates();
+    const Particles& P = sim.particles();
+    const real h = sim.scene().h();
+    std::size_t worst = P.size();
+    real worst_dt = std::numeric_limits<real>::infinity();
+    bool force = false;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        if (P.kind[i] != Kind::fluid)
+            continue;
+        const real a = std::hypot(r.ax[i], r.ay[i]);
+        const real dt_f = a > 0 ? std::sqrt(h / a) : std::numeric_limits<real>::infinity();
+        const real dt_c = h / (sim.scene().phases[P.phase[i]].c0 + r.max_mu[i]);
+        if (std::min(dt_f, dt_c) < worst_dt || !std::isfinite(a)) {
+            worst = i;
+            worst_dt = std::min(dt_f, dt_c);
+            force = dt_f < dt_c || !std::isfinite(a);
+            if (!std::isfinite(a))
+                break;
+        }
+    }
+    if (worst == P.size())
+        return "";
+    std::ostringstream o;
+    o << "; the smallest step is set by particle id " << P.id[worst] << " at (" << P.x[worst]
+      << ", " << P.y[worst] << "): ";
+    if (force)
+        o << "acceleration " << std::hypot(r.ax[worst], r.ay[worst]) << " m/s^2";
+    else
+        o << "signal speed c0 + max_mu " << h / worst_dt << " m/s";
+    return o.str();
+}
+
+/// The time loop shared by `run` (fresh: writes frame 0) and `resume` (continues the
+/// schedule of a checkpoint). Returns the exit code.
+int run_loop(Simulation& sim, const fs::path& dir, bool quiet, int threads, RunSchedule s,
+             bool fresh, std::uint64_t fingerprint) {
+    g_signal.store(0);
+    auto old_int = std::signal(SIGINT, on_signal);
+    auto old_term = std::signal(SIGTERM, on_signal);
+
+    const SceneSpec& sc = sim.scene();
+    const bool tty = !quiet && isatty(STDOUT_FILENO);
+    const auto t_start = clock_type::now();
+    const double wall_before = s.wall_seconds;
+    const long steps_before = sim.steps();
+    auto wall = [&] {
+        return wall_before + std::chrono::duration<double>(clock_type::now() - t_start).count();
+    };
+
+    auto make_checkpoint = [&](const char* status) {
+        Checkpoint c;
+        c.git_revision = git_revision();
+        c.scene_fingerprint = fingerprint;
+        c.status = status;
+        c.time = sim.time();
+        c.steps = sim.steps();
+        c.removed = sim.removed();
+        c.last_dt = sim.last_dt();
+        c.last_limit = static_cast<std::uint32_t>(sim.last_limit());
+        c.particles = sim.particles();
+        c.schedule = s;
+        c.schedule.wall_seconds = wall();
+        return c;
+    };
+    double checkpoint_time = -1;
+    auto save_checkpoint = [&](const Checkpoint& c) {
+        write_checkpoint(dir / checkpoint_name, c);
+        checkpoint_time = c.time;
+    };
+
+    auto write_log_line = [&] {
+        const Diagnostics d = sim.diagnostics();
+        std::ostringstream row;
+        row << num(sim.time()) << "," << num(sim.last_dt()) << ","
+            << (sim.steps() ? to_string(sim.last_limit()) : "none") << "," << sim.steps() << ","
+            << sim.fluid_count() << "," << sim.removed() << "," << num(d.kinetic_energy) << ","
+            << num(d.max_speed) << "," << num(d.total_mass) << "," << num(d.min_density_ratio)
+            << "," << num(d.max_density_ratio) << "," << num(wall()) << "\n";
+        s.log += row.str();
+        write_text_atomically(dir / "log.csv", s.log);
+    };
+    auto write_frame = [&] {
+        const auto t0 = clock_type::now();
+        char name[64];
+        std::snprintf(name, sizeof name, "frames/particles_%06zu.vtu", s.frames.size());
+        write_vtu(dir / name, sim.particles(), sc, {sim.time(), sc.fields, sc.compress});
+        s.frames.emplace_back(sim.time(), name);
+        write_pvd(dir / "run.pvd", s.frames);
+        s.output_seconds += std::chrono::duration<double>(clock_type::now() - t0).count();
+    };
+
+    std::string status = "completed";
+    int code = exit_ok;
+    std::string fault_message;
+    // The state at the last finished frame: what a fault or a write error leaves as the
+    // checkpoint, so that resume restarts from a valid state and a consistent schedule.
+    Checkpoint last_good;
+    try {
+        if (fresh) {
+            s.log = log_header;
+            write_frame();
+            write_log_line();
+        } else {
+            write_pvd(dir / "run.pvd", s.frames);
+            write_text_atomically(dir / "log.csv", s.log);
+        }
+        last_good = make_checkpoint("fault");
+        const real interval = sc.output_interval;
+        const real log_interval = sc.log_interval > 0 ? sc.log_interval : interval;
+        const real eps_t = 1e-9 * interval;
+        auto last_print = clock_type::now();
+        if (!quiet && !tty)
+            std::cout << "sedisph: " << sc.name << ": " << sim.particles().size() << " particles ("
+                      << sim.built().fluid_count << " fluid), "
+                      << (fresh ? "" : "resuming at t = " + num(sim.time()) + " s, ")
+                      << "to t = " << sc.end_time << " s, output every " << interval << " s -> "
+                      << dir.string() << std::endl;
+        while (sim.time() < sc.end_time - eps_t) {
+            // Frames land on k * interval exactly (so a run extended by resume lands where
+            // a longer run would); only a last, partial interval ends at time.end.
+            const real t_sched = static_cast<real>(s.next_frame) * interval;
+            const real t_frame = t_sched > sc.end_time + eps_t ? sc.end_time : t_sched;
+            const real t_log = static_cast<real>(s.next_log) * log_interval;
+            const real t_target = std::min(t_frame, t_log);
+            try {
+                sim.step(t_target - sim.time());
+            } catch (const SimulationFault& e) {
+                throw SimulationFault(e.what() + limiting_particle(sim));
+            }
+            s.particle_steps += static_cast<double>(sim.particles().size());
+            ++s.limit_counts[to_string(sim.last_limit())];
+            const bool at_frame = sim.time() >= t_frame - eps_t;
+            const bool at_log = sim.time() >= t_log - eps_t;
+            const bool at_checkpoint =
+                s.checkpoint_every > 0 &&
+                sim.time() >= static_cast<double>(s.next_checkpoint) * s.checkpoint_every - eps_t;
+            if (at_frame || at_log || at_checkpoint) {
+                auto f = sim.check_state();
+                const bool invalid = f.has_value();
+                if (!f)
+                    f = density_fault(sim);
+                if (f) {
+                    std::ostringstream o;
+                    o << (invalid ? "non-finite or invalid " : "") << f->quantity << " " << f->value
+                      << " on particle id " << f->id << " at (" << f->position.x << ", "
+                      << f->position.y << ") at t = " << sim.time() << " s, step " << sim.steps()
+                      << "; the last valid frame is kept";
+                    throw SimulationFault(o.str());
+                }
+            }
+            if (at_frame) {
+                write_frame();
+                if (sim.time() >= t_sched - eps_t)
+                    ++s.next_frame;
+            }
+            if (at_log || at_frame) {
+                write_log_line();
+                while (static_cast<real>(s.next_log) * log_interval <= sim.time() + eps_t)
+                    ++s.next_log;
+            }
+            if (at_frame)
+                last_good = make_checkpoint("fault");
+            if (at_checkpoint) {
+                while (static_cast<double>(s.next_checkpoint) * s.checkpoint_every <=
+                       sim.time() + eps_t)
+                    ++s.next_checkpoint;
+                save_checkpoint(make_checkpoint("running"));
+            }
+            if (at_frame && !quiet && !tty)
+                std::cout << "  t = " << sim.time() << " s, step " << sim.steps() << ", frame "
+                          << s.frames.size() - 1 << ", " << hms(wall()) << " wall" << std::endl;
+            if (tty && (clock_type::now() - last_print > std::chrono::milliseconds(200) ||
+                        sim.time() >= sc.end_time - eps_t)) {
+                last_print = clock_type::now();
+                const double frac = sim.time() / sc.end_time;
+                const double w = wall();
+                const int bar = static_cast<int>(frac * 30);
+                std::printf("\r t = %.4f / %.4f s [%-30s] %5.1f%%  %.0f steps/s  ETA %s   ",
+                            sim.time(), sc.end_time,
+                            std::string(static_cast<std::size_t>(bar), '#').c_str(), 100 * frac,
+                            static_cast<double>(sim.steps()) / std::max(w, 1e-9),
+                            hms(frac > 0 ? w * (1 - frac) / frac : NAN).c_str());
+                std::fflush(stdout);
+            }
+            if (int sig = g_signal.load()) {
+                // The checkpoint is the state of this step with the schedule as it is, so
+                // resume goes on as if nothing had happened; the frame written now (when
+                // this step is not an output time) is a courtesy that resume replaces.
+                const Checkpoint c = make_checkpoint("interrupted");
+                if (!at_frame)
+                    write_frame();
+                if (!at_frame && !at_log)
+                    write_log_line();
+                save_checkpoint(c);
+                status = std::string("interrupted by signal ") + std::to_string(sig);
+                code = exit_interrupted;
+                break;
+            }
+        }
+        if (code == exit_ok)
+            save_checkpoint(make_checkpoint("completed"));
+    } catch (const SimulationFault& e) {
+        status = "fault";
+        fault_message = e.what();
+        code = exit_fault;
+    } catch (const WriteError& e) {
+        status = "write_error";
+        fault_message = e.what();
+        code = exit_io;
+    }
+    if (code == exit_fault || code == exit_io) {
+        last_good.status = status;
+        try {
+            if (!last_good.particles.x.empty())
+                save_checkpoint(last_good);
+        } catch (const WriteError& e) {
+            std::cerr << "warning: no checkpoint written: " << e.what() << "\n";
+        }
+    }
+    if (tty)
+        std::printf("\n");
+    std::signal(SIGINT, old_int);
+    std::signal(SIGTERM, old_term);
+
+    const double wall_s = wall();
+    const double psps = s.particle_steps / std::max(wall_s, 1e-12);
+    std::ostringstream js;
+    js << "{\n  \"scene\": " << json_string(sc.name) << ",\n  \"status\": " << json_string(status)
+       << ",\n  \"message\": " << json_string(fault_message)
+       << ",\n  \"git_revision\": " << json_string(git_revision())
+       << ",\n  \"particles\": " << sim.particles().size()
+       << ",\n  \"fluid_particles\": " << sim.fluid_count()
+       << ",\n  \"wall_particles\": " << sim.built().wall_count
+       << ",\n  \"removed_particles\": " << sim.removed() << ",\n  \"steps\": " << sim.steps()
+       << ",\n  \"simulated_time\": " << num(sim.time()) << ",\n  \"frames\": " << s.frames.size()
+       << ",\n  \"checkpoint_time\": "
+       << (checkpoint_time >= 0 ? num(checkpoint_time) : std::string("null"))
+       << ",\n  \"resumed_at_step\": "
+       << (fresh ? std::string("null") : std::to_string(steps_before))
+       << ",\n  \"wall_seconds\": " << num(wall_s)
+       << ",\n  \"output_seconds\": " << num(s.output_seconds)
+       << ",\n  \"output_fraction\": " << num(s.output_seconds / std::max(wall_s, 1e-12))
+       << ",\n  \"threads\": " << threads << ",\n  \"particle_steps_per_second\": " << num(psps)
+       << ",\n  \"force_evaluations_per_step\": " << Simulation::force_evaluations_per_step
+       << ",\n  \"mean_neighbours\": " << num(sim.mean_neighbours())
+       << ",\n  \"pair_evaluations_per_second\": "
+       << num(psps * Simulation::force_evaluations_per_step * sim.mean_neighbours())
+       << ",\n  \"peak_rss_bytes\": " << peak_rss_bytes()
+       << ",\n  \"bytes_per_particle_state\": " << Particles::bytes_per_particle()
+       << ",\n  \"dt_limit_steps\": {";
+    bool first = true;
+    for (const auto& [k, v] : s.limit_counts) {
+        js << (first ? "" : ", ") << json_string(k) << ": " << v;
+        first = false;
+    }
+    js << "},\n  \"active_terms\": [";
+    first = true;
+    for (const auto& t : sim.active_terms()) {
+        js << (first ? "" : ", ") << json_string(t);
+        first = false;
+    }
+    js << "]\n}\n";
+    try {
+        write_text_atomically(dir / "summary.json", js.str());
+    } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        if (code == exit_io)
+            std::cerr << "error: " << fault_message << "\n";
+        return exit_io;
+    }
+    if (code == exit_fault || code == exit_io)
+        std::cerr << "error: " << fault_message << "\n";
+    if (!quiet)
+        std::cout << "sedisph: " << status << ": " << sim.steps() << " steps, " << s.frames.size()
+                  << " frames, " << hms(wall_s) << " wall, " << num(std::round(psps))
+                  << " particle-steps/s on " << threads << " thread(s) -> " << dir.string()
+                  << "/run.pvd" << std::endl;
+    return code;
+}
+
+int thread_count(int requested) {
+    return requested > 0 ? requested : static_cast<int>(tbb::info::default_concurrency());
+}
+
 } // namespace
 
 int run_scene(const LoadedScene& loaded, const RunOptions& opt) {
-    const int threads =
-        opt.threads > 0 ? opt.threads : static_cast<int>(tbb::info::default_concurrency());
+    const int threads = thread_count(opt.threads);
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
                               static_cast<std::size_t>(threads));
 
@@ -122,12 +460,7 @@ int run_scene(const LoadedScene& loaded, const RunOptions& opt) {
         std::cerr << "error: " << loaded.path << ": " << e.what() << "\n";
         return exit_bad_input;
     }
-    SceneSpec resolved = loaded.spec;
-    resolved.wall_spacing = sim->built().wall_spacing;
-    if (resolved.boundary == BoundaryKind::dynamic)
-        resolved.wall_layers = sim->built().wall_layers;
-    if (resolved.boundary == BoundaryKind::repulsive)
-        resolved.still_water_level = sim->built().still_water_level;
+    const SceneSpec resolved = resolve_built(loaded.spec, *sim);
 
     const fs::path dir = opt.out_dir;
     try {
@@ -137,175 +470,98 @@ int run_scene(const LoadedScene& loaded, const RunOptions& opt) {
         std::cerr << "error: " << e.what() << "\n";
         return exit_io;
     }
+    RunSchedule s;
+    s.checkpoint_every = opt.checkpoint_every;
+    return run_loop(*sim, dir, opt.quiet, threads, std::move(s), true, scene_fingerprint(resolved));
+}
 
-    g_signal.store(0);
-    auto old_int = std::signal(SIGINT, on_signal);
-    auto old_term = std::signal(SIGTERM, on_signal);
-
-    const SceneSpec& sc = sim->scene();
-    const bool tty = !opt.quiet && isatty(STDOUT_FILENO);
-    std::vector<std::pair<double, std::string>> frames;
-    std::ostringstream log;
-    log << "time,dt,dt_limit,step,fluid_particles,removed,kinetic_energy,max_speed,total_mass,"
-           "min_density_ratio,max_density_ratio,wall_seconds\n";
-    const auto t_start = clock_type::now();
-    double output_seconds = 0;
-    std::map<std::string, long> limit_counts;
-    auto wall = [&] { return std::chrono::duration<double>(clock_type::now() - t_start).count(); };
-
-    auto write_log_line = [&] {
-        const Diagnostics d = sim->diagnostics();
-        log << num(sim->time()) << "," << num(sim->last_dt()) << ","
-            << (sim->steps() ? to_string(sim->last_limit()) : "none") << "," << sim->steps() << ","
-            << sim->fluid_count() << "," << sim->removed() << "," << num(d.kinetic_energy) << ","
-            << num(d.max_speed) << "," << num(d.total_mass) << "," << num(d.min_density_ratio)
-            << "," << num(d.max_density_ratio) << "," << num(wall()) << "\n";
-        write_text_atomically(dir / "log.csv", log.str());
+int resume_run(const ResumeOptions& opt) {
+    const int threads = thread_count(opt.threads);
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                              static_cast<std::size_t>(threads));
+    const fs::path dir = opt.dir;
+    auto bad = [](const std::string& msg) {
+        std::cerr << "error: " << msg << "\n";
+        return exit_bad_input;
     };
-    auto write_frame = [&] {
-        const auto t0 = clock_type::now();
-        char name[64];
-        std::snprintf(name, sizeof name, "frames/particles_%06zu.vtu", frames.size());
-        write_vtu(dir / name, sim->particles(), sc, {sim->time(), sc.fields, sc.compress});
-        frames.emplace_back(sim->time(), name);
-        write_pvd(dir / "run.pvd", frames);
-        output_seconds += std::chrono::duration<double>(clock_type::now() - t0).count();
-    };
-
-    std::string status = "completed";
-    int code = exit_ok;
-    std::string fault_message;
-    double particle_steps = 0;
+    if (!fs::is_directory(dir))
+        return bad(dir.string() + " is not a run folder");
+    if (!fs::exists(dir / checkpoint_name))
+        return bad(dir.string() + " has no " + checkpoint_name +
+                   " (a run writes one at the end, on a fault, on SIGINT/SIGTERM and every "
+                   "--checkpoint-every simulated seconds)");
+    Checkpoint c;
+    std::unique_ptr<Simulation> sim;
     try {
-        write_frame();
-        write_log_line();
-        const real interval = sc.output_interval;
-        const real log_interval = sc.log_interval > 0 ? sc.log_interval : interval;
-        long next_frame = 1;
-        long next_log = 1;
-        const real eps_t = 1e-9 * interval;
-        auto last_print = clock_type::now();
-        if (!opt.quiet && !tty)
-            std::cout << "sedisph: " << sc.name << ": " << sim->particles().size() << " particles ("
-                      << sim->built().fluid_count << " fluid), to t = " << sc.end_time
-                      << " s, output every " << interval << " s -> " << dir.string() << std::endl;
-        while (sim->time() < sc.end_time - eps_t) {
-            const real t_frame =
-                std::min<real>(static_cast<real>(next_frame) * interval, sc.end_time);
-            const real t_log = static_cast<real>(next_log) * log_interval;
-            const real t_target = std::min(t_frame, t_log);
-            sim->step(t_target - sim->time());
-            particle_steps += static_cast<double>(sim->particles().size());
-            ++limit_counts[to_string(sim->last_limit())];
-            const bool at_frame = sim->time() >= t_frame - eps_t;
-            const bool at_log = sim->time() >= t_log - eps_t;
-            if (at_frame || at_log) {
-                if (auto f = sim->check_state()) {
-                    std::ostringstream o;
-                    o << "non-finite or invalid " << f->quantity << " = " << f->value
-                      << " on particle id " << f->id << " at (" << f->position.x << ", "
-                      << f->position.y << ") at t = " << sim->time() << " s, step " << sim->steps()
-                      << "; the last valid frame is kept";
-                    throw SimulationFault(o.str());
-                }
-            }
-            if (at_frame) {
-                write_frame();
-                ++next_frame;
-            }
-            if (at_log || at_frame) {
-                write_log_line();
-                while (static_cast<real>(next_log) * log_interval <= sim->time() + eps_t)
-                    ++next_log;
-            }
-            if (at_frame && !opt.quiet && !tty)
-                std::cout << "t = " << num(sim->time()) << " s  step " << sim->steps() << "  dt "
-                          << sim->last_dt() << " s (" << to_string(sim->last_limit()) << ")  "
-                          << "frame " << frames.size() - 1 << "  wall " << hms(wall()) << std::endl;
-            if (tty && (clock_type::now() - last_print > std::chrono::milliseconds(200) ||
-                        sim->time() >= sc.end_time - eps_t)) {
-                last_print = clock_type::now();
-                const double frac = sim->time() / sc.end_time;
-                const double w = wall();
-                const int bar = static_cast<int>(frac * 30);
-                std::printf("\r t = %.4f / %.4f s [%-30s] %5.1f%%  %.0f steps/s  ETA %s   ",
-                            sim->time(), sc.end_time,
-                            std::string(static_cast<std::size_t>(bar), '#').c_str(), 100 * frac,
-                            static_cast<double>(sim->steps()) / std::max(w, 1e-9),
-                            hms(frac > 0 ? w * (1 - frac) / frac : NAN).c_str());
-                std::fflush(stdout);
-            }
-            if (int sig = g_signal.load()) {
-                if (!at_frame)
-                    write_frame();
-                write_log_line();
-                status = std::string("interrupted by signal ") + std::to_string(sig);
-                code = exit_interrupted;
-                break;
-            }
+        c = read_checkpoint(dir / checkpoint_name);
+        LoadedScene loaded = read_scene((dir / "scene.resolved.toml").string());
+        if (opt.end) {
+            if (!(*opt.end > c.time))
+                return bad("--end " + num(*opt.end) + " is not after the checkpoint time " +
+                           num(c.time) + " s");
+            loaded.spec.end_time = *opt.end;
         }
-    } catch (const SimulationFault& e) {
-        status = "fault";
-        fault_message = e.what();
-        code = exit_fault;
-    } catch (const WriteError& e) {
-        status = "write_error";
-        fault_message = e.what();
-        code = exit_io;
+        sim = std::make_unique<Simulation>(loaded.spec);
+        if (scene_fingerprint(resolve_built(loaded.spec, *sim)) != c.scene_fingerprint)
+            return bad((dir / "scene.resolved.toml").string() +
+                       " differs from the scene the checkpoint was written with (only "
+                       "time.end may change, through resume --end)");
+    } catch (const CheckpointError& e) {
+        return bad(e.what());
+    } catch (const SceneError& e) {
+        return bad(e.what());
+    } catch (const GeometryError& e) {
+        return bad((dir / "scene.resolved.toml").string() + ": " + e.what());
     }
-    if (tty)
-        std::printf("\n");
-    std::signal(SIGINT, old_int);
-    std::signal(SIGTERM, old_term);
+    // A checkpoint that passed its checksum is trusted for sizes, but indices that the
+    // solver uses to address tables are checked, so a foreign file cannot crash it.
+    const SceneSpec& sc = sim->scene();
+    const Particles& P = c.particles;
+    for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.phase[i] >= sc.phases.size() ||
+            static_cast<int>(P.motion[i]) >= static_cast<int>(sc.motions.size()) ||
+            (P.kind[i] != Kind::fluid && P.kind[i] != Kind::wall))
+            return bad((dir / checkpoint_name).string() + ": particle " + std::to_string(i) +
+                       " has a phase, motion or kind the scene does not define");
+    if (c.git_revision != git_revision())
+        std::cerr << "warning: the checkpoint was written by sedisph " << c.git_revision
+                  << ", this is " << git_revision()
+                  << ": the continuation may differ from an uninterrupted run\n";
+    const real eps_t = 1e-9 * sc.output_interval;
+    if (c.time >= sc.end_time - eps_t) {
+        if (!opt.quiet)
+            std::cout << "sedisph: " << dir.string() << " is complete at t = " << num(c.time)
+                      << " s; pass --end T to extend it" << std::endl;
+        return exit_ok;
+    }
 
-    const double wall_s = wall();
-    const double psps = particle_steps / std::max(wall_s, 1e-12);
-    std::ostringstream js;
-    js << "{\n  \"scene\": " << json_string(sc.name) << ",\n  \"status\": " << json_string(status)
-       << ",\n  \"message\": " << json_string(fault_message)
-       << ",\n  \"git_revision\": " << json_string(git_revision())
-       << ",\n  \"particles\": " << sim->particles().size()
-       << ",\n  \"fluid_particles\": " << sim->fluid_count()
-       << ",\n  \"wall_particles\": " << sim->built().wall_count
-       << ",\n  \"removed_particles\": " << sim->removed() << ",\n  \"steps\": " << sim->steps()
-       << ",\n  \"simulated_time\": " << num(sim->time()) << ",\n  \"frames\": " << frames.size()
-       << ",\n  \"wall_seconds\": " << num(wall_s)
-       << ",\n  \"output_seconds\": " << num(output_seconds)
-       << ",\n  \"output_fraction\": " << num(output_seconds / std::max(wall_s, 1e-12))
-       << ",\n  \"threads\": " << threads << ",\n  \"particle_steps_per_second\": " << num(psps)
-       << ",\n  \"force_evaluations_per_step\": " << Simulation::force_evaluations_per_step
-       << ",\n  \"mean_neighbours\": " << num(sim->mean_neighbours())
-       << ",\n  \"pair_evaluations_per_second\": "
-       << num(psps * Simulation::force_evaluations_per_step * sim->mean_neighbours())
-       << ",\n  \"peak_rss_bytes\": " << peak_rss_bytes()
-       << ",\n  \"bytes_per_particle_state\": " << Particles::bytes_per_particle()
-       << ",\n  \"dt_limit_steps\": {";
-    bool first = true;
-    for (const auto& [k, v] : limit_counts) {
-        js << (first ? "" : ", ") << json_string(k) << ": " << v;
-        first = false;
+    RunSchedule s = c.schedule;
+    if (opt.checkpoint_every) {
+        s.checkpoint_every = *opt.checkpoint_every;
+        s.next_checkpoint = static_cast<long>(std::floor(c.time / s.checkpoint_every + 1e-9)) + 1;
     }
-    js << "},\n  \"active_terms\": [";
-    first = true;
-    for (const auto& t : sim->active_terms()) {
-        js << (first ? "" : ", ") << json_string(t);
-        first = false;
-    }
-    js << "]\n}\n";
     try {
-        write_text_atomically(dir / "summary.json", js.str());
+        if (opt.end)
+            write_text_atomically(dir / "scene.resolved.toml",
+                                  resolved_toml(resolve_built(sc, *sim), git_revision()));
+        // Frames after the checkpoint (written before a crash, or at an interrupt) are
+        // replaced; none is listed in run.pvd any more once it is rewritten.
+        for (const auto& e : fs::directory_iterator(dir / "frames")) {
+            const std::string n = e.path().filename().string();
+            const bool tmp = e.path().extension() == ".tmp";
+            std::size_t index = 0;
+            const bool frame = std::sscanf(n.c_str(), "particles_%zu.vtu", &index) == 1;
+            if (tmp || (frame && index >= s.frames.size()))
+                fs::remove(e.path());
+        }
     } catch (const std::exception& e) {
         std::cerr << "error: " << e.what() << "\n";
         return exit_io;
     }
-    if (code == exit_fault || code == exit_io)
-        std::cerr << "error: " << fault_message << "\n";
-    if (!opt.quiet)
-        std::cout << "sedisph: " << status << ": " << sim->steps() << " steps, " << frames.size()
-                  << " frames, " << hms(wall_s) << " wall, " << num(std::round(psps))
-                  << " particle-steps/s on " << threads << " thread(s) -> " << dir.string()
-                  << "/run.pvd" << std::endl;
-    return code;
+    sim->state() = c.particles;
+    sim->restore_clock(c.time, c.steps, static_cast<std::size_t>(c.removed), c.last_dt,
+                       static_cast<DtLimit>(c.last_limit));
+    return run_loop(*sim, dir, opt.quiet, threads, std::move(s), false, c.scene_fingerprint);
 }
 
 } // namespace sedisph::io

@@ -4,11 +4,13 @@
 //   RUN/scene.resolved.toml     the scene with every default filled in + git revision
 //   RUN/log.csv                 t, dt, energies, mass ... per log interval
 //   RUN/summary.json            counts, wall time, throughput, active physics
+//   RUN/checkpoint.bin          the state to resume from (io/checkpoint.hpp)
 #pragma once
 
 #include "scene_reader.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace sedisph::io {
@@ -17,6 +19,16 @@ struct RunOptions {
     std::filesystem::path out_dir;
     int threads = 0; // 0: all cores
     bool overwrite = false;
+    bool quiet = false;
+    double checkpoint_every = 0; // simulated seconds between checkpoints; 0: none periodic
+};
+
+/// `sedisph resume RUN`: continue a run from RUN/checkpoint.bin (docs/reliability.md).
+struct ResumeOptions {
+    std::filesystem::path dir;
+    int threads = 0;
+    std::optional<double> end;              // a new time.end (extends the run)
+    std::optional<double> checkpoint_every; // replaces the run's interval
     bool quiet = false;
 };
 
@@ -30,6 +42,9 @@ enum ExitCode : int {
 };
 
 int run_scene(const LoadedScene& scene, const RunOptions& options);
+/// Resume a run from its checkpoint; the frames it writes are bitwise those of an
+/// uninterrupted run. Exit codes as for run_scene (2: no or bad checkpoint).
+int resume_run(const ResumeOptions& options);
 
 std::string git_revision();
 

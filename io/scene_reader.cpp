@@ -282,7 +282,11 @@ void apply_override(toml::table& doc, const std::string& arg) {
         std::string name = comps[c];
         long index = -1;
         if (auto lb = name.find('['); lb != std::string::npos && name.back() == ']') {
-            index = std::stol(name.substr(lb + 1, name.size() - lb - 2));
+            const std::string digits = name.substr(lb + 1, name.size() - lb - 2);
+            if (digits.empty() || digits.size() > 9 ||
+                digits.find_first_not_of("0123456789") != std::string::npos)
+                throw SceneError(where, path, "expected an index name[k], k = 0, 1, ...");
+            index = std::stol(digits);
             name = name.substr(0, lb);
         }
         if (name.empty())
@@ -595,6 +599,13 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
         s.compress = o.boolean("compress", true);
         o.finish();
     }
+    // [limits]: runtime fault bounds.
+    {
+        Section l = root.sub("limits");
+        s.min_density_ratio = l.in_range("min_density_ratio", 0.0, 1.0, 0.5);
+        s.max_density_ratio = l.in_range("max_density_ratio", 1.0, 1000.0, 1.5);
+        l.finish();
+    }
     // Provenance written into resolved scenes: accepted and ignored.
     {
         Section pv = root.sub("provenance");
@@ -663,6 +674,8 @@ std::string resolved_toml(const SceneSpec& s, const std::string& git_revision) {
     o << "[time]\nend = " << num(s.end_time) << "\noutput_interval = " << num(s.output_interval)
       << "\ncfl = " << num(s.cfl) << "\ndt_min = " << num(s.dt_min)
       << "\nlog_interval = " << num(s.log_interval) << "\n\n";
+    o << "[limits]\nmin_density_ratio = " << num(s.min_density_ratio)
+      << "\nmax_density_ratio = " << num(s.max_density_ratio) << "\n\n";
     o << "[physics]\ngravity = " << vec(s.gravity)
       << "\ncontinuity = " << quoted(std::string(name_of(continuity_names, s.continuity)))
       << "\ndensity_diffusion = "

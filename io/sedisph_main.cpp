@@ -1,4 +1,4 @@
-// sedisph: the solver's command line. Subcommands: run, check (docs/cli.md).
+// sedisph: the solver's command line. Subcommands: run, resume, check (docs/cli.md).
 #include "run.hpp"
 #include "scene_reader.hpp"
 #include "solver/registry.hpp"
@@ -32,6 +32,28 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1, 1024));
     run->add_flag("--overwrite", opt.overwrite, "Replace an earlier run in the same folder");
     run->add_flag("-q,--quiet", opt.quiet, "Print nothing but errors");
+    run->add_option("--checkpoint-every", opt.checkpoint_every,
+                    "Write RUN/checkpoint.bin every T simulated seconds (one is always written "
+                    "at the end, on a fault and on SIGINT/SIGTERM); see `sedisph resume`")
+        ->check(CLI::PositiveNumber);
+
+    io::ResumeOptions resume_opt;
+    double resume_end = 0, resume_every = 0;
+    CLI::App* resume = app.add_subcommand(
+        "resume", "Continue a stopped run from RUN/checkpoint.bin, appending to the same "
+                  "run.pvd; the frames are bitwise those of an uninterrupted run");
+    resume->add_option("run", resume_opt.dir, "Run folder (holds checkpoint.bin)")->required();
+    resume->add_option("--threads", resume_opt.threads, "Worker threads (default: all cores)")
+        ->check(CLI::Range(1, 1024));
+    CLI::Option* resume_end_opt =
+        resume->add_option("--end", resume_end, "Extend the run to this time.end [s]")
+            ->check(CLI::PositiveNumber);
+    CLI::Option* resume_every_opt =
+        resume
+            ->add_option("--checkpoint-every", resume_every,
+                         "Checkpoint interval [simulated s] (default: the run's own)")
+            ->check(CLI::PositiveNumber);
+    resume->add_flag("-q,--quiet", resume_opt.quiet, "Print nothing but errors");
 
     CLI::App* check = app.add_subcommand(
         "check", "Validate a scene, build its particles, and print the resolved scene");
@@ -45,6 +67,13 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         const int rc = app.exit(e);
         return rc == 0 ? 0 : io::exit_bad_input;
+    }
+    if (*resume) {
+        if (resume_end_opt->count())
+            resume_opt.end = resume_end;
+        if (resume_every_opt->count())
+            resume_opt.checkpoint_every = resume_every;
+        return io::resume_run(resume_opt);
     }
     if (*sweep)
         return io::run_sweep(sweep_opt);

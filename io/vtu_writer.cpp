@@ -5,6 +5,7 @@
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkNew.h>
@@ -18,7 +19,9 @@
 #include <vtkZLibDataCompressor.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <sstream>
 
 namespace sedisph::io {
@@ -162,9 +165,23 @@ void write_vtu(const fs::path& path, const Particles& P, const SceneSpec& scene,
         } else {
             w->SetCompressorTypeToNone();
         }
-        if (w->Write() != 1)
-            throw WriteError("cannot write frame " + path.string() +
-                             " (disk full or folder not writable?)");
+        // VTK reports a failed open or a full disk through its error code (Write() may
+        // still return 1) and its own log; the message here says it once, plainly.
+        const bool warn = vtkObject::GetGlobalWarningDisplay();
+        vtkObject::GlobalWarningDisplayOff();
+        errno = 0;
+        const int ok = w->Write();
+        const int err = errno;
+        const unsigned long code = w->GetErrorCode();
+        vtkObject::SetGlobalWarningDisplay(warn);
+        if (ok != 1 || code != vtkErrorCode::NoError) {
+            std::string what = "VTK error code " + std::to_string(code);
+            if (code == vtkErrorCode::OutOfDiskSpaceError)
+                what = "disk full";
+            else if (err != 0)
+                what = std::strerror(err);
+            throw WriteError("cannot write frame " + path.string() + ": " + what);
+        }
     });
 }
 

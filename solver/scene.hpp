@@ -76,6 +76,9 @@ struct SceneSpec {
     real dt_min = 1e-9;    // a step below this is a fault
     real log_interval = 0; // 0: log every output interval
 
+    // [limits]: a fluid particle with rho/rho0 outside [min, max] at a check is a fault.
+    real min_density_ratio = 0.5, max_density_ratio = 1.5;
+
     // [physics]
     Vec2 gravity{0, -9.81};
     ContinuityForm continuity = ContinuityForm::density;

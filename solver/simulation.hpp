@@ -100,6 +100,15 @@ class Simulation {
     const Rates& compute_rates();
     /// Direct access to the state, for tests and restarts. Reordering keeps `id`.
     Particles& state() { return P_; }
+    /// Restart from a checkpoint: the clock and counters (the particles are restored
+    /// through state()). The next step() continues exactly as the stopped run would have.
+    void restore_clock(real t, long steps, std::size_t removed, real last_dt, DtLimit limit) {
+        t_ = t;
+        steps_ = steps;
+        removed_ = removed;
+        dt_ = last_dt;
+        limit_ = limit;
+    }
 
     Diagnostics diagnostics() const;
     /// First non-finite or out-of-range quantity, if any.

@@ -2,7 +2,8 @@ find_package(Catch2 REQUIRED)
 include(Catch)
 
 add_executable(sedisph_tests test_main.cpp test_kernels.cpp test_cell_grid.cpp
-               test_eos_integrator.cpp test_operators.cpp test_scene_reader.cpp)
+               test_eos_integrator.cpp test_operators.cpp test_scene_reader.cpp
+               test_checkpoint.cpp)
 target_link_libraries(sedisph_tests PRIVATE sedisph_io Catch2::Catch2)
 target_compile_definitions(sedisph_tests PRIVATE SEDISPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 catch_discover_tests(sedisph_tests TEST_PREFIX "unit: ")
@@ -17,6 +18,15 @@ set(SEDISPH_BIN $<TARGET_FILE:sedisph>)
 add_test(NAME "cli: run folder, 1 vs 2 threads bitwise identical"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_folder.sh $<TARGET_FILE:sedisph>
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_run)
+add_test(NAME "cli: stopped and resumed runs write the same frames as an uninterrupted one"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/resume.sh $<TARGET_FILE:sedisph>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_resume)
+add_test(NAME "cli: runtime faults exit 1 with a report, valid frames and a checkpoint"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults.sh $<TARGET_FILE:sedisph>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_faults)
+add_test(NAME "cli: unwritable or full output folder exits 3 with no partial frame"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/write_errors.sh $<TARGET_FILE:sedisph>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_write_errors)
 add_test(NAME "cli: bad input exits 2 and writes nothing"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:sedisph>
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_bad)

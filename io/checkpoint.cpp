@@ -1,0 +1,245 @@
+#include "checkpoint.hpp"
+
+#include "atomic_file.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <type_traits>
+
+namespace sedisph::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr char magic[8] = {'S', 'E', 'D', 'I', 'C', 'K', 'P', 'T'};
+constexpr std::uint32_t byte_order_mark = 0x01020304u;
+
+// Every array of Particles is listed here. If Particles gains an array, the byte count
+// below no longer matches and this fails to compile: add the array to both lists.
+static_assert(Particles::bytes_per_particle() == 14 * sizeof(real) + sizeof(Kind) +
+                                                     sizeof(std::uint8_t) + sizeof(std::uint32_t) +
+                                                     sizeof(std::int16_t),
+              "Particles changed: update the checkpoint's array list (io/checkpoint.cpp)");
+
+template <class F> void for_each_array(Particles& P, F&& f) {
+    f("x", P.x);
+    f("y", P.y);
+    f("vx", P.vx);
+    f("vy", P.vy);
+    f("rho", P.rho);
+    f("p", P.p);
+    f("m", P.m);
+    f("kind", P.kind);
+    f("phase", P.phase);
+    f("id", P.id);
+    f("nx", P.nx);
+    f("ny", P.ny);
+    f("x_ref", P.x_ref);
+    f("y_ref", P.y_ref);
+    f("eps_z", P.eps_z);
+    f("motion", P.motion);
+}
+
+class Writer {
+  public:
+    template <class T> void pod(const T& v) {
+        static_assert(std::is_trivially_copyable_v<T>);
+        raw(&v, sizeof v);
+    }
+    void raw(const void* p, std::size_t n) { out.append(static_cast<const char*>(p), n); }
+    void str(const std::string& s) {
+        pod(static_cast<std::uint64_t>(s.size()));
+        raw(s.data(), s.size());
+    }
+    std::string out;
+};
+
+class Reader {
+  public:
+    Reader(const std::string& bytes, std::size_t end, const std::string& name)
+        : b_(bytes), end_(end), name_(name) {}
+    template <class T> T pod() {
+        static_assert(std::is_trivially_copyable_v<T>);
+        T v;
+        raw(&v, sizeof v);
+        return v;
+    }
+    void raw(void* p, std::size_t n) {
+        if (n > end_ - pos_)
+            fail("truncated");
+        std::memcpy(p, b_.data() + pos_, n);
+        pos_ += n;
+    }
+    std::string str() {
+        const auto n = pod<std::uint64_t>();
+        if (n > end_ - pos_)
+            fail("truncated string");
+        std::string s(b_.data() + pos_, static_cast<std::size_t>(n));
+        pos_ += static_cast<std::size_t>(n);
+        return s;
+    }
+    std::size_t left() const { return end_ - pos_; }
+    [[noreturn]] void fail(const std::string& what) const {
+        throw CheckpointError(name_ + ": not a valid checkpoint: " + what + " (at byte " +
+                              std::to_string(pos_) + ")");
+    }
+
+  private:
+    const std::string& b_;
+    std::size_t pos_ = 0, end_;
+    const std::string& name_;
+};
+
+} // namespace
+
+std::uint64_t fnv1a64(const void* data, std::size_t n, std::uint64_t h) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) {
+        h ^= p[i];
+        h *= 1099511628211ull;
+    }
+    return h;
+}
+
+std::string encode_checkpoint(const Checkpoint& c) {
+    Writer w;
+    w.raw(magic, sizeof magic);
+    w.pod(checkpoint_format_version);
+    w.pod(byte_order_mark);
+    w.str(c.git_revision);
+    w.pod(c.scene_fingerprint);
+    w.str(c.status);
+    w.pod(c.time);
+    w.pod(static_cast<std::int64_t>(c.steps));
+    w.pod(c.removed);
+    w.pod(c.last_dt);
+    w.pod(c.last_limit);
+    const std::uint64_t n = c.particles.size();
+    w.pod(n);
+    for_each_array(const_cast<Particles&>(c.particles), [&](const char* name, auto& a) {
+        using T = typename std::decay_t<decltype(a)>::value_type;
+        w.str(name);
+        w.pod(static_cast<std::uint32_t>(sizeof(T)));
+        w.raw(a.data(), a.size() * sizeof(T));
+    });
+    const RunSchedule& s = c.schedule;
+    w.pod(static_cast<std::int64_t>(s.next_frame));
+    w.pod(static_cast<std::int64_t>(s.next_log));
+    w.pod(s.checkpoint_every);
+    w.pod(static_cast<std::int64_t>(s.next_checkpoint));
+    w.pod(static_cast<std::uint64_t>(s.frames.size()));
+    for (const auto& [t, f] : s.frames) {
+        w.pod(t);
+        w.str(f);
+    }
+    w.str(s.log);
+    w.pod(static_cast<std::uint64_t>(s.limit_counts.size()));
+    for (const auto& [k, v] : s.limit_counts) {
+        w.str(k);
+        w.pod(static_cast<std::int64_t>(v));
+    }
+    w.pod(s.wall_seconds);
+    w.pod(s.output_seconds);
+    w.pod(s.particle_steps);
+    const std::uint64_t sum = fnv1a64(w.out.data(), w.out.size());
+    w.pod(sum);
+    return std::move(w.out);
+}
+
+Checkpoint decode_checkpoint(const std::string& bytes, const std::string& name) {
+    if (bytes.size() < sizeof magic + 16 || std::memcmp(bytes.data(), magic, sizeof magic) != 0)
+        throw CheckpointError(name + ": not a SediSPH checkpoint (no SEDICKPT magic)");
+    const std::size_t body = bytes.size() - sizeof(std::uint64_t);
+    Reader r(bytes, body, name);
+    char m[8];
+    r.raw(m, sizeof m);
+    const auto version = r.pod<std::uint32_t>();
+    if (version != checkpoint_format_version)
+        throw CheckpointError(name + ": checkpoint format version " + std::to_string(version) +
+                              ", this sedisph reads version " +
+                              std::to_string(checkpoint_format_version));
+    if (r.pod<std::uint32_t>() != byte_order_mark)
+        throw CheckpointError(name + ": checkpoint written on a machine of another byte order");
+    std::uint64_t stored;
+    std::memcpy(&stored, bytes.data() + body, sizeof stored);
+    if (stored != fnv1a64(bytes.data(), body))
+        throw CheckpointError(name + ": checksum mismatch: the checkpoint is corrupt or was "
+                                     "modified");
+    Checkpoint c;
+    c.git_revision = r.str();
+    c.scene_fingerprint = r.pod<std::uint64_t>();
+    c.status = r.str();
+    c.time = r.pod<double>();
+    c.steps = static_cast<long>(r.pod<std::int64_t>());
+    c.removed = r.pod<std::uint64_t>();
+    c.last_dt = r.pod<double>();
+    c.last_limit = r.pod<std::uint32_t>();
+    const auto n = r.pod<std::uint64_t>();
+    if (n > r.left())
+        r.fail("particle count " + std::to_string(n) + " larger than the file");
+    for_each_array(c.particles, [&](const char* expect, auto& a) {
+        using T = typename std::decay_t<decltype(a)>::value_type;
+        if (r.str() != expect)
+            r.fail(std::string("expected array ") + expect);
+        if (r.pod<std::uint32_t>() != sizeof(T))
+            r.fail(std::string("wrong element size of array ") + expect);
+        if (n > r.left() / sizeof(T))
+            r.fail(std::string("truncated array ") + expect);
+        a.resize(static_cast<std::size_t>(n));
+        r.raw(a.data(), a.size() * sizeof(T));
+    });
+    RunSchedule& s = c.schedule;
+    s.next_frame = static_cast<long>(r.pod<std::int64_t>());
+    s.next_log = static_cast<long>(r.pod<std::int64_t>());
+    s.checkpoint_every = r.pod<double>();
+    s.next_checkpoint = static_cast<long>(r.pod<std::int64_t>());
+    const auto nf = r.pod<std::uint64_t>();
+    if (nf > r.left())
+        r.fail("frame count larger than the file");
+    for (std::uint64_t k = 0; k < nf; ++k) {
+        const double t = r.pod<double>();
+        s.frames.emplace_back(t, r.str());
+    }
+    s.log = r.str();
+    const auto nl = r.pod<std::uint64_t>();
+    if (nl > r.left())
+        r.fail("counter count larger than the file");
+    for (std::uint64_t k = 0; k < nl; ++k) {
+        std::string key = r.str();
+        s.limit_counts[key] = static_cast<long>(r.pod<std::int64_t>());
+    }
+    s.wall_seconds = r.pod<double>();
+    s.output_seconds = r.pod<double>();
+    s.particle_steps = r.pod<double>();
+    if (r.left() != 0)
+        r.fail("trailing bytes");
+    return c;
+}
+
+void write_checkpoint(const fs::path& file, const Checkpoint& c) {
+    const std::string bytes = encode_checkpoint(c);
+    write_atomically(file, [&](const fs::path& tmp) {
+        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+        if (!f)
+            throw WriteError("cannot create " + tmp.string() + ": " + std::strerror(errno));
+        f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+        f.flush();
+        if (!f)
+            throw WriteError("cannot write " + tmp.string() +
+                             " (disk full?): " + std::strerror(errno));
+    });
+}
+
+Checkpoint read_checkpoint(const fs::path& file) {
+    std::ifstream f(file, std::ios::binary);
+    if (!f)
+        throw CheckpointError(file.string() + ": cannot open checkpoint: " + std::strerror(errno));
+    const std::string bytes((std::istreambuf_iterator<char>(f)), {});
+    if (f.bad())
+        throw CheckpointError(file.string() + ": cannot read checkpoint");
+    return decode_checkpoint(bytes, file.string());
+}
+
+} // namespace sedisph::io
