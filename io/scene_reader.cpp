@@ -17,9 +17,12 @@ SceneError::SceneError(SourceLocation where_, std::string key_, std::string mess
                          std::to_string(where_.column) + ": " + key_ + ": " + message_),
       where(std::move(where_)), key(std::move(key_)), message(std::move(message_)) {}
 
-const std::vector<std::string>& output_field_names() {
-    static const std::vector<std::string> names{"velocity", "pressure", "density", "mass",
-                                                "phase",    "kind",     "id"};
+std::vector<std::string> output_field_names(bool non_newtonian) {
+    std::vector<std::string> names{"velocity", "pressure", "density", "mass",
+                                   "phase",    "kind",     "id"};
+    if (non_newtonian)
+        for (const char* f : {"viscosity", "strain_rate", "yield_stress", "yielded"})
+            names.emplace_back(f);
     return names;
 }
 
@@ -361,6 +364,7 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
         s.domain_max = d.vec2("max");
         if (!(s.domain_max.x > s.domain_min.x && s.domain_max.y > s.domain_min.y))
             d.fail("max", "must be above and to the right of domain.min");
+        s.periodic_x = d.boolean("periodic_x", false);
         d.finish();
         out.locations["domain"] = d.where();
     }
@@ -377,6 +381,10 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
             d.fail("dx", "spacing " + Section::fmt(s.dx) +
                              " m leaves fewer than 4 particles "
                              "across the domain");
+        if (s.periodic_x && w < 6 * s.h())
+            d.fail("dx", "a periodic_x domain must be at least 3 cells of 2h = " +
+                             Section::fmt(2 * s.h()) + " m wide (it is " + Section::fmt(w) +
+                             " m): refine dx or lengthen the period");
         if (w / s.dx * hgt / s.dx > 5e8)
             d.fail("dx", "spacing " + Section::fmt(s.dx) +
                              " m gives more than 5e8 lattice sites in the domain");
@@ -405,9 +413,9 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
     {
         Section p = root.sub("physics");
         s.gravity = p.vec2("gravity", Vec2{0, -9.81});
-        if (s.gravity.x != 0)
-            p.fail("gravity", "only gravity along y is supported (hydrostatic start and "
-                              "density diffusion assume it); rotate the geometry instead");
+        if (s.gravity.x != 0 && !(s.periodic_x && s.gravity.y == 0))
+            p.fail("gravity", "must be along y (the hydrostatic start and density diffusion "
+                              "assume it), or along x in a periodic_x channel with no y part");
         s.continuity = p.choice("continuity", continuity_names, ContinuityForm::density);
         s.density_diffusion = p.choice("density_diffusion", density_diffusion_names,
                                        DensityDiffusionKind::fourtakas2019);
@@ -421,6 +429,9 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
                                 std::string(name_of(viscosity_names, s.viscosity)) + "\"");
         s.sps_cs = p.in_range("sps_cs", 0.0, 1.0, 0.12);
         s.sps_ci = p.in_range("sps_ci", 0.0, 1.0, 0.0066);
+        s.viscosity_average =
+            p.choice("viscosity_average", viscosity_average_names, ViscosityAverage::harmonic);
+        out.locations["physics"] = p.where("viscosity");
         if (s.viscosity != ViscosityKind::laminar_sps && (p.has("sps_cs") || p.has("sps_ci")))
             p.fail(p.has("sps_cs") ? "sps_cs" : "sps_ci",
                    "SPS constants are set but viscosity is not \"laminar_sps\"");
@@ -474,10 +485,44 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
         if (p.nu < 0)
             ph.fail("nu", "kinematic viscosity must be >= 0");
         p.gamma = ph.in_range("gamma", 1.0, 10.0, 7.0);
+        p.rheology = ph.choice("rheology", rheology_names, RheologyKind::newtonian);
+        static const char* hbp_keys[] = {"mu0",      "n",       "m",
+                                         "friction_angle", "cohesion", "eta_max",
+                                         "yield_pressure"};
+        if (p.rheology == RheologyKind::hbp) {
+            if (ph.has("nu"))
+                ph.fail("nu", "a \"hbp\" phase takes its viscosity from mu0, n, m and the "
+                              "yield stress, not nu");
+            p.mu0 = ph.positive("mu0");
+            p.n = ph.in_range("n", 0.05, 3.0, 1.0);
+            p.m = ph.positive("m", 100.0);
+            p.friction_angle = ph.in_range("friction_angle", 0.0, 89.0, 0.0);
+            p.cohesion = ph.number("cohesion", 0.0);
+            if (p.cohesion < 0)
+                ph.fail("cohesion", "must be >= 0 [Pa]");
+            p.eta_max = ph.positive("eta_max", 1.0e3);
+            p.yield_pressure = ph.choice("yield_pressure", yield_pressure_names, YieldPressure::total);
+            if (p.yield_pressure == YieldPressure::effective)
+                ph.fail("yield_pressure",
+                        "\"effective\" needs the pore-water pressure of the two-phase model, "
+                        "which is not implemented yet; use \"total\"");
+            p.nu = p.mu0 / p.rho0; // for reports only
+        } else {
+            for (const char* k : hbp_keys)
+                if (ph.has(k))
+                    ph.fail(k, "applies to rheology = \"hbp\" only");
+        }
         ph.finish();
         out.locations[ph.path()] = ph.where();
         s.phases.push_back(p);
     }
+    if (s.non_newtonian() && s.viscosity != ViscosityKind::laminar &&
+        s.viscosity != ViscosityKind::laminar_sps)
+        throw SceneError(out.locations.count("physics") ? out.locations["physics"]
+                                                         : SourceLocation{path, 1, 1},
+                         "physics.viscosity",
+                         "a phase has rheology = \"hbp\": its viscosity acts through the "
+                         "laminar term, so viscosity must be \"laminar\" or \"laminar_sps\"");
     if (s.phases.empty())
         root.fail("phase", "no [[phase]] defined: a scene needs at least one");
     if (s.phases.size() > 255)
@@ -576,7 +621,7 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
     // [output]
     {
         Section o = root.sub("output");
-        s.fields = output_field_names();
+        s.fields = output_field_names(s.non_newtonian());
         if (const toml::node* n = o.node("fields")) {
             const toml::array* a = n->as_array();
             if (!a)
@@ -584,7 +629,7 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
             s.fields.clear();
             for (const toml::node& e : *a) {
                 const auto v = e.value<std::string>();
-                const auto& valid = output_field_names();
+                const auto valid = output_field_names(s.non_newtonian());
                 if (!v || std::find(valid.begin(), valid.end(), *v) == valid.end()) {
                     std::string names;
                     for (const auto& f : valid)
@@ -668,7 +713,8 @@ std::string resolved_toml(const SceneSpec& s, const std::string& git_revision) {
     o << "[provenance]\ngit_revision = " << quoted(git_revision) << "\n\n";
     o << "[scene]\nname = " << quoted(s.name) << "\ndescription = " << quoted(s.description)
       << "\n\n";
-    o << "[domain]\nmin = " << vec(s.domain_min) << "\nmax = " << vec(s.domain_max) << "\n\n";
+    o << "[domain]\nmin = " << vec(s.domain_min) << "\nmax = " << vec(s.domain_max)
+      << "\nperiodic_x = " << (s.periodic_x ? "true" : "false") << "\n\n";
     o << "[discretisation]\ndx = " << num(s.dx) << "\nh_over_dx = " << num(s.h_over_dx)
       << "\nkernel = " << quoted(std::string(name_of(kernel_names, s.kernel))) << "\n\n";
     o << "[time]\nend = " << num(s.end_time) << "\noutput_interval = " << num(s.output_interval)
@@ -687,6 +733,8 @@ std::string resolved_toml(const SceneSpec& s, const std::string& git_revision) {
         o << "alpha = " << num(s.alpha) << "\n";
     if (s.viscosity == ViscosityKind::laminar_sps)
         o << "sps_cs = " << num(s.sps_cs) << "\nsps_ci = " << num(s.sps_ci) << "\n";
+    o << "viscosity_average = "
+      << quoted(std::string(name_of(viscosity_average_names, s.viscosity_average))) << "\n";
     o << "\n[boundary]\ntype = " << quoted(std::string(name_of(boundary_names, s.boundary)))
       << "\nspacing = " << num(s.wall_spacing) << "\n";
     if (s.boundary == BoundaryKind::dynamic) {
@@ -697,10 +745,18 @@ std::string resolved_toml(const SceneSpec& s, const std::string& git_revision) {
             o << "still_water_level = " << num(s.still_water_level) << "\n";
         o << "repulsive_k = " << num(s.repulsive_k) << "\n";
     }
-    for (const PhaseSpec& p : s.phases)
+    for (const PhaseSpec& p : s.phases) {
         o << "\n[[phase]]\nname = " << quoted(p.name) << "\nrho0 = " << num(p.rho0)
-          << "\nc0 = " << num(p.c0) << "\nnu = " << num(p.nu) << "\ngamma = " << num(p.gamma)
-          << "\n";
+          << "\nc0 = " << num(p.c0) << "\ngamma = " << num(p.gamma) << "\nrheology = "
+          << quoted(std::string(name_of(rheology_names, p.rheology))) << "\n";
+        if (p.non_newtonian())
+            o << "mu0 = " << num(p.mu0) << "\nn = " << num(p.n) << "\nm = " << num(p.m)
+              << "\nfriction_angle = " << num(p.friction_angle) << "\ncohesion = "
+              << num(p.cohesion) << "\neta_max = " << num(p.eta_max) << "\nyield_pressure = "
+              << quoted(std::string(name_of(yield_pressure_names, p.yield_pressure))) << "\n";
+        else
+            o << "nu = " << num(p.nu) << "\n";
+    }
     for (const MotionSpec& m : s.motions) {
         o << "\n[[motion]]\nname = " << quoted(m.name)
           << "\ntype = " << quoted(std::string(name_of(motion_names, m.kind)))

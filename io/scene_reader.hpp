@@ -43,7 +43,8 @@ BuiltScene build_checked(const LoadedScene& scene);
 /// The resolved scene as TOML: every default filled in, readable by read_scene.
 std::string resolved_toml(const SceneSpec& spec, const std::string& git_revision);
 
-/// The valid names of the output fields.
-const std::vector<std::string>& output_field_names();
+/// The valid names of the output fields (the rheology fields viscosity, strain_rate,
+/// yield_stress, yielded exist only in scenes with a non-Newtonian phase).
+std::vector<std::string> output_field_names(bool non_newtonian = false);
 
 } // namespace sedisph::io

@@ -123,6 +123,26 @@ void write_vtu(const fs::path& path, const Particles& P, const SceneSpec& scene,
         pd->AddArray(a);
     }
 
+    if (const Rates* rh = info.rheology) {
+        if (wants(info, "viscosity"))
+            pd->AddArray(scalar("viscosity", rh->eta));
+        if (wants(info, "strain_rate"))
+            pd->AddArray(scalar("strain_rate", rh->strain_rate));
+        if (wants(info, "yield_stress"))
+            pd->AddArray(scalar("yield_stress", rh->yield_stress));
+        if (wants(info, "yielded")) {
+            vtkNew<vtkUnsignedCharArray> a;
+            a->SetName("yielded");
+            a->SetNumberOfValues(n);
+            for (vtkIdType i = 0; i < n; ++i) {
+                const auto k = static_cast<std::size_t>(i);
+                const bool fluid = P.kind[k] == Kind::fluid;
+                a->SetValue(i, fluid && rh->eta[k] * rh->strain_rate[k] >= rh->yield_stress[k]);
+            }
+            pd->AddArray(a);
+        }
+    }
+
     vtkFieldData* fd = grid->GetFieldData();
     auto field = [&](const char* name, double v) {
         vtkNew<vtkDoubleArray> a;

@@ -12,6 +12,7 @@
 
 #include "solver/particles.hpp"
 #include "solver/scene.hpp"
+#include "solver/simulation.hpp"
 
 #include <filesystem>
 #include <string>
@@ -23,6 +24,9 @@ struct FrameInfo {
     double time = 0;
     std::vector<std::string> fields; // which point arrays
     bool compress = true;
+    /// Rheology fields (viscosity, strain_rate, yield_stress, yielded) of a
+    /// non-Newtonian scene, from Simulation::compute_rates() on this state.
+    const Rates* rheology = nullptr;
 };
 
 /// Write a frame atomically (temporary name, then rename). Throws WriteError.

@@ -96,7 +96,9 @@ BuiltScene build_particles(const SceneSpec& scene) {
         for (Vec2 q : reg.polygon) {
             lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)};
             hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
-            if (!in_domain(scene, q))
+            const bool inside_closed = q.x >= scene.domain_min.x && q.x <= scene.domain_max.x &&
+                                       q.y >= scene.domain_min.y && q.y <= scene.domain_max.y;
+            if (!inside_closed)
                 throw GeometryError(reg.label, "polygon",
                                     "corner " + fmt(q) + " lies outside the domain");
         }
@@ -163,11 +165,29 @@ BuiltScene build_particles(const SceneSpec& scene) {
     const real hswl = out.still_water_level;
     for (const WallSpec& w : scene.walls) {
         std::vector<Vec2> pos, nrm;
-        for (int k = 0; k < out.wall_layers; ++k)
-            polyline_particles(w.points, w.flip_normal, dynamic ? (k + 0.5) * dx : 0,
-                               out.wall_spacing, pos, nrm);
+        std::vector<real> depth;
+        for (int k = 0; k < out.wall_layers; ++k) {
+            const real offset = dynamic ? (k + 0.5) * dx : 0;
+            polyline_particles(w.points, w.flip_normal, offset, out.wall_spacing, pos, nrm);
+            depth.resize(pos.size(), offset);
+        }
         for (std::size_t q = 0; q < pos.size(); ++q) {
-            const Vec2 r = pos[q];
+            Vec2 r = pos[q];
+            if (scene.periodic_x) {
+                // Walls along a periodic channel: wrap into the period, and drop the copy
+                // of a particle that the wrap put on top of another.
+                const real period = scene.domain_max.x - scene.domain_min.x;
+                if (r.x >= scene.domain_max.x - 1e-9 * dx)
+                    r.x -= period;
+                if (r.x < scene.domain_min.x)
+                    r.x += period;
+                bool duplicate = false;
+                for (std::size_t k = out.fluid_count; k < P.size() && !duplicate; ++k)
+                    duplicate =
+                        std::abs(P.x[k] - r.x) < 1e-6 * dx && std::abs(P.y[k] - r.y) < 1e-6 * dx;
+                if (duplicate)
+                    continue;
+            }
             if (!in_domain(scene, r))
                 throw GeometryError(w.label, "points",
                                     "wall particle at " + fmt(r) +
@@ -209,6 +229,7 @@ BuiltScene build_particles(const SceneSpec& scene) {
                              static_cast<std::int16_t>(w.motion_index));
             const std::size_t i = P.size() - 1;
             P.phase[i] = ph;
+            P.wall_dist[i] = depth[q];
             P.p[i] = dynamic ? p_wall : 0;
             // eps(z) of the repulsive force, method.md §5 (without the dynamic head).
             const real zr = (r.y - out.y_bottom) / hswl;

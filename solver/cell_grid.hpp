@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 namespace sedisph {
@@ -31,7 +32,9 @@ class CellGrid {
     CellGrid() = default;
     CellGrid(Vec2 lo, Vec2 hi, real min_cell_size) { reset(lo, hi, min_cell_size); }
 
-    void reset(Vec2 lo, Vec2 hi, real min_cell_size) {
+    /// periodic_x: the x extent of the domain is a period; neighbours are found across
+    /// it and r_ij is the shortest periodic image. Needs at least 3 cells across.
+    void reset(Vec2 lo, Vec2 hi, real min_cell_size, bool periodic_x = false) {
         lo_ = lo;
         hi_ = hi;
         ncx_ = std::max<std::int64_t>(1, static_cast<std::int64_t>((hi.x - lo.x) / min_cell_size));
@@ -39,7 +42,10 @@ class CellGrid {
         // Cells are stretched to fill the domain exactly, never shrunk below the support.
         inv_cx_ = static_cast<real>(ncx_) / (hi.x - lo.x);
         inv_cy_ = static_cast<real>(ncy_) / (hi.y - lo.y);
+        periodic_ = periodic_x && ncx_ >= 3;
+        period_ = hi.x - lo.x;
     }
+    bool periodic_x() const { return periodic_; }
 
     std::int64_t ncx() const { return ncx_; }
     std::int64_t ncy() const { return ncy_; }
@@ -107,7 +113,8 @@ class CellGrid {
     std::size_t cell_of_particle(std::size_t i) const { return cell_[i]; }
 
     /// f(j, dx, dy, r2) for every particle j != i with |r_i - r_j| < radius, where
-    /// (dx, dy) = r_i - r_j. The order is fixed: rows bottom to top, then sorted order.
+    /// (dx, dy) = r_i - r_j (the nearest periodic image with periodic_x). The order is
+    /// fixed: rows bottom to top, then sorted order.
     template <class F>
     void for_each_neighbor(std::size_t i, std::span<const real> x, std::span<const real> y,
                            real radius, F&& f) const {
@@ -116,19 +123,38 @@ class CellGrid {
             return;
         const std::int64_t cy = static_cast<std::int64_t>(c) / ncx_;
         const std::int64_t cx = static_cast<std::int64_t>(c) - cy * ncx_;
-        const std::int64_t x0 = std::max<std::int64_t>(cx - 1, 0);
-        const std::int64_t x1 = std::min<std::int64_t>(cx + 1, ncx_ - 1);
         const real xi = x[i], yi = y[i], r2max = radius * radius;
-        for (std::int64_t row = std::max<std::int64_t>(cy - 1, 0);
-             row <= std::min<std::int64_t>(cy + 1, ncy_ - 1); ++row) {
+        auto scan = [&](std::int64_t row, std::int64_t x0, std::int64_t x1, auto periodic) {
             const index kb = start_[static_cast<std::size_t>(row * ncx_ + x0)];
             const index ke = start_[static_cast<std::size_t>(row * ncx_ + x1 + 1)];
             for (index k = kb; k < ke; ++k) {
                 const index j = sorted_[k];
-                const real dx = xi - x[j], dy = yi - y[j];
+                real dx = xi - x[j];
+                if constexpr (decltype(periodic)::value) {
+                    if (dx > 0.5 * period_)
+                        dx -= period_;
+                    else if (dx < -0.5 * period_)
+                        dx += period_;
+                }
+                const real dy = yi - y[j];
                 const real r2 = dx * dx + dy * dy;
                 if (r2 < r2max && j != i)
                     f(static_cast<std::size_t>(j), dx, dy, r2);
+            }
+        };
+        for (std::int64_t row = std::max<std::int64_t>(cy - 1, 0);
+             row <= std::min<std::int64_t>(cy + 1, ncy_ - 1); ++row) {
+            if (!periodic_) {
+                scan(row, std::max<std::int64_t>(cx - 1, 0),
+                     std::min<std::int64_t>(cx + 1, ncx_ - 1), std::false_type{});
+            } else if (cx == 0) {
+                scan(row, 0, 1, std::true_type{});
+                scan(row, ncx_ - 1, ncx_ - 1, std::true_type{});
+            } else if (cx == ncx_ - 1) {
+                scan(row, 0, 0, std::true_type{});
+                scan(row, cx - 1, cx, std::true_type{});
+            } else {
+                scan(row, cx - 1, cx + 1, std::true_type{});
             }
         }
     }
@@ -137,6 +163,8 @@ class CellGrid {
     Vec2 lo_{}, hi_{};
     std::int64_t ncx_ = 1, ncy_ = 1;
     real inv_cx_ = 1, inv_cy_ = 1;
+    bool periodic_ = false;
+    real period_ = 0;
     std::vector<index> cell_;   // cell of each particle
     std::vector<index> counts_; // per (chunk, cell) scratch
     std::vector<index> start_;  // first sorted position of each cell, + end sentinel

@@ -16,7 +16,7 @@ void permute_array(std::vector<T>& a, std::span<const std::uint32_t> order,
 
 void Particles::permute(std::span<const std::uint32_t> order) {
     std::vector<real> sr;
-    for (auto* a : {&x, &y, &vx, &vy, &rho, &p, &m, &nx, &ny, &x_ref, &y_ref, &eps_z})
+    for (auto* a : {&x, &y, &vx, &vy, &rho, &p, &m, &nx, &ny, &x_ref, &y_ref, &eps_z, &wall_dist})
         permute_array(*a, order, sr);
     std::vector<Kind> sk;
     permute_array(kind, order, sk);
@@ -29,7 +29,7 @@ void Particles::permute(std::span<const std::uint32_t> order) {
 }
 
 void Particles::resize(std::size_t n) {
-    for (auto* a : {&x, &y, &vx, &vy, &rho, &p, &m, &nx, &ny, &x_ref, &y_ref, &eps_z})
+    for (auto* a : {&x, &y, &vx, &vy, &rho, &p, &m, &nx, &ny, &x_ref, &y_ref, &eps_z, &wall_dist})
         a->resize(n);
     kind.resize(n);
     phase.resize(n);
@@ -51,6 +51,7 @@ void Particles::push_back_fluid(Vec2 r, real rho_i, real m_i, std::uint8_t phase
     id[n] = n;
     motion[n] = -1;
     eps_z[n] = 0;
+    wall_dist[n] = 0;
 }
 
 void Particles::push_back_wall(Vec2 r, Vec2 normal, real rho_i, real m_i, std::int16_t motion_i) {

@@ -17,6 +17,7 @@
 #include "kernels.hpp"
 #include "models/density_diffusion.hpp"
 #include "models/repulsive_wall.hpp"
+#include "models/rheology.hpp"
 #include "models/sps.hpp"
 #include "models/viscosity.hpp"
 #include "parallel.hpp"
@@ -27,8 +28,11 @@
 namespace sedisph {
 
 template <Kernel K, class Viscosity, bool Sps, class Diffusion, BoundaryKind Boundary,
-          ContinuityForm Continuity>
+          ContinuityForm Continuity, bool NonNewtonian>
 struct RatesLoop {
+    static_assert(!NonNewtonian || std::is_same_v<Viscosity, ViscosityMorris1997>,
+                  "a non-Newtonian rheology acts through the Morris laminar term");
+
     static void run(const RateContext& ctx, const StateView& s, Rates& out) {
         const Particles& P = *ctx.P;
         const CellGrid& grid = *ctx.grid;
@@ -45,12 +49,18 @@ struct RatesLoop {
                                                 ctx.inv_2g_hswl};
         SpsSmagorinsky sps{sc.sps_cs, sc.sps_ci, sc.dx};
 
-        if constexpr (Sps) {
-            // Pass 1: strain rate and tau/rho^2 of each fluid particle.
+        if constexpr (Sps || NonNewtonian) {
+            // Pass 1: the SPH velocity gradient of each fluid particle,
+            //   du_a/dx_b = sum_j (m_j/rho_j) (u_j - u_i)_a F r_ij,b,
+            // then its SPS stress and/or its effective viscosity (models/rheology.hpp).
             parallel_for_each(n, [&](std::size_t i) {
-                out.txx[i] = out.txy[i] = out.tyy[i] = 0;
-                if (P.kind[i] != Kind::fluid)
+                if constexpr (Sps)
+                    out.txx[i] = out.txy[i] = out.tyy[i] = 0;
+                if (P.kind[i] != Kind::fluid) {
+                    if constexpr (NonNewtonian)
+                        out.eta[i] = out.strain_rate[i] = out.yield_stress[i] = 0;
                     return;
+                }
                 real dudx = 0, dudy = 0, dvdx = 0, dvdy = 0;
                 grid.for_each_neighbor(i, xs, ys, support,
                                        [&](std::size_t j, real dx, real dy, real r2) {
@@ -66,10 +76,25 @@ struct RatesLoop {
                                            dvdx += vol * dv * F * dx;
                                            dvdy += vol * dv * F * dy;
                                        });
-                sps.stress_over_rho2(dudx, 0.5 * (dudy + dvdx), dvdy, s.rho[i], out.txx[i],
-                                     out.txy[i], out.tyy[i]);
+                if constexpr (Sps)
+                    sps.stress_over_rho2(dudx, 0.5 * (dudy + dvdx), dvdy, s.rho[i], out.txx[i],
+                                         out.txy[i], out.tyy[i]);
+                if constexpr (NonNewtonian) {
+                    const PhaseConstants& ph = ctx.phases[P.phase[i]];
+                    const real gd = strain_rate_magnitude(dudx, dudy, dvdx, dvdy);
+                    out.strain_rate[i] = gd;
+                    if (ph.non_newtonian) {
+                        const real tau_y = ph.yield.tau_y(s.p[i]);
+                        out.yield_stress[i] = tau_y;
+                        out.eta[i] = ph.hbp.eta(gd, tau_y);
+                    } else {
+                        out.yield_stress[i] = 0;
+                        out.eta[i] = s.rho[i] * ph.nu;
+                    }
+                }
             });
         }
+        const bool harmonic = sc.viscosity_average == ViscosityAverage::harmonic;
 
         const bool dynamic = Boundary == BoundaryKind::dynamic;
         const auto sorted = grid.sorted();
@@ -77,15 +102,12 @@ struct RatesLoop {
         // Loop in cell order, for locality; each i still writes only its own slot.
         parallel_for_each(n, [&](std::size_t k) {
             const std::size_t i = sorted[k];
-            Acc acc;
             out.max_mu[i] = 0;
             out.neighbours[i] = 0;
             const bool fluid_i = P.kind[i] == Kind::fluid;
-            if (!fluid_i && !dynamic) {
-                out.ax[i] = out.ay[i] = out.drho[i] = 0;
-                return;
-            }
-            if (k >= n_inside) { // outside the domain: removed at the next step
+            // Repulsive wall particles have no rates; particles outside the domain are
+            // removed at the next step.
+            if ((!fluid_i && !dynamic) || k >= n_inside) {
                 out.ax[i] = out.ay[i] = out.drho[i] = 0;
                 return;
             }
@@ -94,66 +116,96 @@ struct RatesLoop {
             const real pr_i = p_i / (rho_i * rho_i);
             const real vx_i = s.vx[i], vy_i = s.vy[i], y_i = s.y[i];
             const real a_coef = 0.01 * ph_i.c0 * ph_i.c0 / h;
+            Acc acc;
             real max_mu = 0;
             unsigned count = 0;
-            grid.for_each_neighbor(i, xs, ys, support,
-                                   [&](std::size_t j, real dx, real dy, real r2) {
-                                       ++count;
-                                       const bool wall_j = P.kind[j] == Kind::wall;
-                                       Pair q;
-                                       q.dx = dx;
-                                       q.dy = dy;
-                                       q.r2 = r2;
-                                       q.dvx = vx_i - s.vx[j];
-                                       q.dvy = vy_i - s.vy[j];
-                                       const real vr = q.dvx * dx + q.dvy * dy;
-                                       const real mu = h * vr / (r2 + eta2);
-                                       max_mu = std::max(max_mu, std::abs(mu));
-                                       if constexpr (Boundary == BoundaryKind::repulsive) {
-                                           if (wall_j) {
-                                               wall.apply(q, acc, P.nx[j], P.ny[j], P.eps_z[j],
-                                                          s.vx[j], s.vy[j], ph_i.c0, a_coef);
-                                               return;
-                                           }
-                                       } else {
-                                           // A dynamic wall particle only needs its density rate
-                                           // from fluid.
-                                           if (!fluid_i && wall_j)
-                                               return;
-                                       }
-                                       q.F = kernel.grad_factor(std::sqrt(r2));
-                                       q.m_j = P.m[j];
-                                       q.rho_i = rho_i;
-                                       q.rho_j = s.rho[j];
-                                       const real vdotg = q.F * vr; // v_ij . grad_i W_ij
-                                       if constexpr (Continuity == ContinuityForm::density)
-                                           acc.drho += q.m_j * vdotg;
-                                       else
-                                           acc.drho += rho_i * (q.m_j / q.rho_j) * vdotg;
-                                       if (!fluid_i)
-                                           return;
-                                       const PhaseConstants& ph_j = ctx.phases[P.phase[j]];
-                                       const real pij = pr_i + s.p[j] / (q.rho_j * q.rho_j);
-                                       acc.ax -= q.m_j * pij * q.F * dx;
-                                       acc.ay -= q.m_j * pij * q.F * dy;
-                                       q.c_i = ph_i.c0;
-                                       q.c_j = ph_j.c0;
-                                       q.nu_i = ph_i.nu;
-                                       q.nu_j = ph_j.nu;
-                                       q.yi = y_i;
-                                       q.yj = s.y[j];
-                                       visc.apply(q, acc);
-                                       if constexpr (Sps) {
-                                           const real sxx = out.txx[i] + out.txx[j];
-                                           const real sxy = out.txy[i] + out.txy[j];
-                                           const real syy = out.tyy[i] + out.tyy[j];
-                                           acc.ax += q.m_j * (sxx * q.F * dx + sxy * q.F * dy);
-                                           acc.ay += q.m_j * (sxy * q.F * dx + syy * q.F * dy);
-                                       }
-                                       if constexpr (Diffusion::active)
-                                           if (!wall_j && P.phase[i] == P.phase[j])
-                                               diff.apply(q, acc, ph_i);
-                                   });
+
+            auto pair = [&](std::size_t j, real dx, real dy, real r2) {
+                ++count;
+                const bool wall_j = P.kind[j] == Kind::wall;
+                Pair q;
+                q.dx = dx;
+                q.dy = dy;
+                q.r2 = r2;
+                q.dvx = vx_i - s.vx[j];
+                q.dvy = vy_i - s.vy[j];
+                const real vr = q.dvx * dx + q.dvy * dy;
+                max_mu = std::max(max_mu, std::abs(h * vr / (r2 + eta2)));
+                if constexpr (Boundary == BoundaryKind::repulsive) {
+                    if (wall_j) {
+                        wall.apply(q, acc, P.nx[j], P.ny[j], P.eps_z[j], s.vx[j], s.vy[j], ph_i.c0,
+                                   a_coef);
+                        return;
+                    }
+                } else {
+                    // A dynamic wall particle only needs its density rate from fluid.
+                    if (!fluid_i && wall_j)
+                        return;
+                }
+                q.F = kernel.grad_factor(std::sqrt(r2));
+                q.m_j = P.m[j];
+                q.rho_i = rho_i;
+                q.rho_j = s.rho[j];
+                const real vdotg = q.F * vr; // v_ij . grad_i W_ij
+                if constexpr (Continuity == ContinuityForm::density)
+                    acc.drho += q.m_j * vdotg;
+                else
+                    acc.drho += rho_i * (q.m_j / q.rho_j) * vdotg;
+                if (!fluid_i)
+                    return;
+                const PhaseConstants& ph_j = ctx.phases[P.phase[j]];
+                const real pij = pr_i + s.p[j] / (q.rho_j * q.rho_j);
+                acc.ax -= q.m_j * pij * q.F * dx;
+                acc.ay -= q.m_j * pij * q.F * dy;
+                q.c_i = ph_i.c0;
+                q.c_j = ph_j.c0;
+                if constexpr (NonNewtonian) {
+                    // Pair viscosity (eq. 16); a wall takes the fluid particle's.
+                    const real eta_i = out.eta[i], eta_j = wall_j ? eta_i : out.eta[j];
+                    const real eta_ij =
+                        harmonic ? harmonic_mean(eta_i, eta_j) : 0.5 * (eta_i + eta_j);
+                    q.nu_ij = eta_ij / (0.5 * (rho_i + q.rho_j));
+                } else {
+                    q.nu_ij = 0.5 * (ph_i.nu + ph_j.nu);
+                }
+                q.yi = y_i;
+                q.yj = s.y[j];
+                if constexpr (std::is_same_v<Viscosity, ViscosityMorris1997> &&
+                              Boundary == BoundaryKind::dynamic) {
+                    if (wall_j) {
+                        // No-slip at the wall line, not at the wall particle (Morris et
+                        // al. 1997): the wall particle j, d_j behind the line, carries
+                        // the extrapolated velocity v_w - (d_j/d_i)(v_i - v_w), so
+                        // v_ij = beta (v_i - v_w), beta = min(3, 1 + d_j/d_i). Morris caps
+                        // beta at 1.5; on the Poiseuille case that leaves the channel 5 %
+                        // too fast at H/20 (3 % at 1.5 would need H/80), 3 gives 2 %
+                        // (docs/validation.md).
+                        const real d_j = P.wall_dist[j];
+                        const real d_i = dx * P.nx[j] + dy * P.ny[j] - d_j;
+                        const real beta = d_i > 0 ? std::min<real>(3, 1 + d_j / d_i) : 3;
+                        Pair qw = q;
+                        qw.dvx *= beta;
+                        qw.dvy *= beta;
+                        visc.apply(qw, acc);
+                    } else {
+                        visc.apply(q, acc);
+                    }
+                } else {
+                    visc.apply(q, acc);
+                }
+                if constexpr (Sps) {
+                    const real sxx = out.txx[i] + out.txx[j];
+                    const real sxy = out.txy[i] + out.txy[j];
+                    const real syy = out.tyy[i] + out.tyy[j];
+                    acc.ax += q.m_j * (sxx * q.F * dx + sxy * q.F * dy);
+                    acc.ay += q.m_j * (sxy * q.F * dx + syy * q.F * dy);
+                }
+                if constexpr (Diffusion::active)
+                    if (!wall_j && P.phase[i] == P.phase[j])
+                        diff.apply(q, acc, ph_i);
+            };
+            grid.for_each_neighbor(i, xs, ys, support, pair);
+
             out.ax[i] = fluid_i ? acc.ax + gravity.x : 0;
             out.ay[i] = fluid_i ? acc.ay + gravity.y : 0;
             out.drho[i] = acc.drho;

@@ -61,17 +61,30 @@ template <class F> auto with_continuity(ContinuityForm c, F&& f) {
     return f(Value<ContinuityForm::density>{});
 }
 
+/// Rheology: a scene with a non-Newtonian phase gets the variant of the loop that
+/// computes effective viscosities. It acts through the Morris laminar term, so the
+/// variant exists only with it (the reader requires viscosity = "laminar" or
+/// "laminar_sps" for such scenes).
+template <class K, class V, bool Sps, class D, BoundaryKind B, ContinuityForm C>
+RatesFunction pick_rheology(bool non_newtonian) {
+    if constexpr (std::is_same_v<V, ViscosityMorris1997>)
+        if (non_newtonian)
+            return &RatesLoop<K, V, Sps, D, B, C, true>::run;
+    return &RatesLoop<K, V, Sps, D, B, C, false>::run;
+}
+
 } // namespace
 
 RatesFunction make_rates_function(const SceneSpec& s) {
+    const bool nn = s.non_newtonian();
     return with_kernel(s.kernel, [&](auto k) {
         return with_viscosity(s.viscosity, [&](auto v, auto sps) {
             return with_diffusion(s.density_diffusion, [&](auto d) {
                 return with_boundary(s.boundary, [&](auto b) {
                     return with_continuity(s.continuity, [&](auto c) -> RatesFunction {
-                        return &RatesLoop<typename decltype(k)::type, typename decltype(v)::type,
-                                          decltype(sps)::value, typename decltype(d)::type,
-                                          decltype(b)::value, decltype(c)::value>::run;
+                        return pick_rheology<typename decltype(k)::type, typename decltype(v)::type,
+                                             decltype(sps)::value, typename decltype(d)::type,
+                                             decltype(b)::value, decltype(c)::value>(nn);
                     });
                 });
             });

@@ -68,6 +68,26 @@ inline constexpr std::array motion_names{
                           "displacement amplitude*sin(2 pi (t-start)/period)"},
 };
 
+inline constexpr std::array rheology_names{
+    NameEntry<RheologyKind>{"newtonian", RheologyKind::newtonian, "constant viscosity nu; default"},
+    NameEntry<RheologyKind>{
+        "hbp", RheologyKind::hbp,
+        "Herschel-Bulkley-Papanastasiou with Mohr-Coulomb yield (method eq. 14-15)"},
+};
+
+inline constexpr std::array yield_pressure_names{
+    NameEntry<YieldPressure>{"total", YieldPressure::total,
+                             "tau_y from the particle's pressure, clamped at 0; default"},
+    NameEntry<YieldPressure>{"effective", YieldPressure::effective,
+                             "pressure minus the local pore-water pressure (two-phase runs)"},
+};
+
+inline constexpr std::array viscosity_average_names{
+    NameEntry<ViscosityAverage>{"harmonic", ViscosityAverage::harmonic,
+                                "2 eta_i eta_j / (eta_i + eta_j) (method eq. 16); default"},
+    NameEntry<ViscosityAverage>{"arithmetic", ViscosityAverage::arithmetic, "(eta_i + eta_j) / 2"},
+};
+
 template <class Table> auto lookup(const Table& table, std::string_view name) {
     using E = decltype(table[0].value);
     for (const auto& e : table)

@@ -17,6 +17,9 @@ enum class DensityDiffusionKind { none, molteni_colagrossi2009, fourtakas2019 };
 enum class ViscosityKind { none, artificial, laminar, laminar_sps };
 enum class BoundaryKind { repulsive, dynamic };
 enum class MotionKind { linear, sinusoidal };
+enum class RheologyKind { newtonian, hbp };
+enum class YieldPressure { total, effective };
+enum class ViscosityAverage { harmonic, arithmetic };
 
 struct PhaseSpec {
     std::string name;
@@ -24,6 +27,18 @@ struct PhaseSpec {
     real c0 = 0;      // speed of sound [m/s]
     real nu = 1.0e-6; // kinematic viscosity of the laminar term [m^2/s]
     real gamma = 7;   // Tait exponent
+
+    // Rheology (solver/models/rheology.hpp). Newtonian phases use nu only.
+    RheologyKind rheology = RheologyKind::newtonian;
+    real mu0 = 0;            // HBP consistency [Pa s^n]
+    real n = 1;              // HBP flow index [-]
+    real m = 100;            // HBP regularisation [s]
+    real friction_angle = 0; // Mohr-Coulomb friction angle phi [degrees]
+    real cohesion = 0;       // Mohr-Coulomb cohesion [Pa]
+    real eta_max = 1e3;      // viscosity cap [Pa s]
+    YieldPressure yield_pressure = YieldPressure::total;
+
+    bool non_newtonian() const { return rheology != RheologyKind::newtonian; }
 };
 
 /// A region filled with particles of one phase on a square lattice of spacing dx.
@@ -61,8 +76,10 @@ struct SceneSpec {
     std::string name = "scene";
     std::string description;
 
-    // [domain]: particles leaving this box are removed (and counted).
+    // [domain]: particles leaving this box are removed (and counted); with periodic_x the
+    // x extent is the period and particles leaving one side enter the other.
     Vec2 domain_min{}, domain_max{};
+    bool periodic_x = false;
 
     // [discretisation]
     real dx = 0;
@@ -86,6 +103,7 @@ struct SceneSpec {
     real delta = 0.1; // density diffusion coefficient
     ViscosityKind viscosity = ViscosityKind::artificial;
     real alpha = 0.01; // artificial viscosity
+    ViscosityAverage viscosity_average = ViscosityAverage::harmonic;
     real sps_cs = 0.12;
     real sps_ci = 0.0066;
 
@@ -106,6 +124,12 @@ struct SceneSpec {
     bool compress = true;
 
     real h() const { return h_over_dx * dx; }
+    bool non_newtonian() const {
+        for (const PhaseSpec& p : phases)
+            if (p.non_newtonian())
+                return true;
+        return false;
+    }
 };
 
 } // namespace sedisph

@@ -49,12 +49,17 @@ Simulation::Simulation(SceneSpec scene)
     ctx_.inv_2g_hswl = g > 0 ? 1 / (2 * g * built_.still_water_level) : 0;
     for (const PhaseSpec& ph : scene_.phases) {
         const TaitEos eos{ph.rho0, ph.c0, ph.gamma};
-        ctx_.phases.push_back({ph.rho0, ph.c0, 1 / eos.B(), 1 / ph.gamma, ph.nu});
+        PhaseConstants pc{ph.rho0, ph.c0, 1 / eos.B(), 1 / ph.gamma, ph.nu};
+        pc.non_newtonian = ph.non_newtonian();
+        pc.hbp = {ph.mu0, ph.n, ph.m, ph.eta_max};
+        pc.yield = {std::sin(ph.friction_angle * pi / 180),
+                    ph.cohesion * std::cos(ph.friction_angle * pi / 180)};
+        ctx_.phases.push_back(pc);
         eos_B_.push_back(eos.B());
         eos_rho0_.push_back(ph.rho0);
         nu_max_ = std::max(nu_max_, ph.nu);
     }
-    grid_.reset(scene_.domain_min, scene_.domain_max, ctx_.support);
+    grid_.reset(scene_.domain_min, scene_.domain_max, ctx_.support, scene_.periodic_x);
     rates_fn_ = make_rates_function(scene_);
     update_pressure(P_.rho.data(), P_.p.data());
     place_walls(0, P_.x.data(), P_.y.data(), P_.vx.data(), P_.vy.data());
@@ -82,6 +87,11 @@ std::vector<std::string> Simulation::active_terms() const {
         t.emplace_back("laminar_viscosity");
     if (scene_.viscosity == ViscosityKind::laminar_sps)
         t.emplace_back("sps_turbulence");
+    for (const PhaseSpec& ph : scene_.phases)
+        if (ph.non_newtonian())
+            t.emplace_back("rheology_hbp_" + ph.name);
+    if (scene_.periodic_x)
+        t.emplace_back("periodic_x");
     if (scene_.density_diffusion != DensityDiffusionKind::none)
         t.emplace_back("density_diffusion_" +
                        std::string(name_of(density_diffusion_names, scene_.density_diffusion)));
@@ -134,6 +144,18 @@ void Simulation::place_walls(real t, real* x, real* y, real* vx, real* vy) const
     });
 }
 
+void Simulation::wrap_periodic(real* x) const {
+    if (!scene_.periodic_x)
+        return;
+    const real lo = scene_.domain_min.x, hi = scene_.domain_max.x, period = hi - lo;
+    parallel_for_each(P_.size(), [&](std::size_t i) {
+        if (x[i] < lo)
+            x[i] += period;
+        else if (x[i] >= hi)
+            x[i] -= period;
+    });
+}
+
 void Simulation::prepare_neighbours(const real* x, const real* y, bool reorder) {
     const std::size_t n = P_.size();
     grid_.build(std::span<const real>(x, n), std::span<const real>(y, n));
@@ -182,8 +204,16 @@ real Simulation::stable_dt(DtLimit& limit) const {
     limit = m.f < m.cv ? DtLimit::force : DtLimit::acoustic;
     const bool laminar = scene_.viscosity == ViscosityKind::laminar ||
                          scene_.viscosity == ViscosityKind::laminar_sps;
-    if (laminar && nu_max_ > 0) {
-        const real dt_nu = 0.125 * h * h / nu_max_;
+    real nu_max = nu_max_;
+    if (scene_.non_newtonian())
+        nu_max = parallel_reduce_det(
+            P_.size(), real{0},
+            [&](std::size_t i) {
+                return P_.kind[i] == Kind::fluid ? rates_.eta[i] / P_.rho[i] : real{0};
+            },
+            [](real a, real b) { return std::max(a, b); });
+    if (laminar && nu_max > 0) {
+        const real dt_nu = 0.125 * h * h / nu_max;
         if (dt_nu < dt) {
             dt = dt_nu;
             limit = DtLimit::viscous;
@@ -201,6 +231,11 @@ void Simulation::size_scratch() {
         rates_.txx.resize(n);
         rates_.txy.resize(n);
         rates_.tyy.resize(n);
+    }
+    if (scene_.non_newtonian()) {
+        rates_.eta.resize(n);
+        rates_.strain_rate.resize(n);
+        rates_.yield_stress.resize(n);
     }
     for (auto* a : {&xh_, &yh_, &vxh_, &vyh_, &rhoh_, &ph_})
         a->resize(n);
@@ -269,6 +304,7 @@ void Simulation::step(real max_dt) {
                            : P_.rho[i];
         }
     });
+    wrap_periodic(xh_.data());
     place_walls(t_ + half, xh_.data(), yh_.data(), vxh_.data(), vyh_.data());
     update_pressure(rhoh_.data(), ph_.data());
 
@@ -294,6 +330,7 @@ void Simulation::step(real max_dt) {
                          eos_rho0_[P_.phase[i]]);
         }
     });
+    wrap_periodic(P_.x.data());
     t_ += dt;
     place_walls(t_, P_.x.data(), P_.y.data(), P_.vx.data(), P_.vy.data());
     update_pressure(P_.rho.data(), P_.p.data());

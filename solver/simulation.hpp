@@ -52,6 +52,9 @@ struct Rates {
     std::vector<std::uint16_t> neighbours;
     // SPS scratch (tau / rho^2 per particle), only sized when SPS is on.
     std::vector<real> txx, txy, tyy;
+    // Rheology (only sized when a phase is non-Newtonian): effective dynamic viscosity
+    // [Pa s], |strain rate| [1/s] and yield stress [Pa] of each particle.
+    std::vector<real> eta, strain_rate, yield_stress;
     void resize(std::size_t n);
 };
 
@@ -98,6 +101,9 @@ class Simulation {
     /// Rates (Dv/Dt, Drho/Dt) of the current state, without advancing or reordering:
     /// for tests of the operators and for diagnostics.
     const Rates& compute_rates();
+    /// The rates of the last evaluation (after compute_rates(): of the current state),
+    /// with the rheology fields of non-Newtonian scenes.
+    const Rates& rates() const { return rates_; }
     /// Direct access to the state, for tests and restarts. Reordering keeps `id`.
     Particles& state() { return P_; }
     /// Restart from a checkpoint: the clock and counters (the particles are restored
@@ -118,6 +124,7 @@ class Simulation {
     void prepare_neighbours(const real* x, const real* y, bool reorder);
     void evaluate(const StateView& s);
     void size_scratch();
+    void wrap_periodic(real* x) const;
     void place_walls(real t, real* x, real* y, real* vx, real* vy) const;
     void update_pressure(const real* rho, real* p) const;
     real stable_dt(DtLimit& limit) const;

@@ -113,3 +113,69 @@ TEST_CASE("dam break front runs ahead like Martin & Moyce (coarse)", "[regressio
         last_front = front;
     }
 }
+
+#include "poiseuille_exact.hpp"
+
+namespace {
+/// L2 error of the x velocity of the fluid, relative to the largest exact velocity.
+template <class Exact> real profile_error(const Simulation& sim, Exact&& exact) {
+    const Particles& P = sim.particles();
+    real e2 = 0, umax = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.kind[i] == Kind::fluid) {
+            const real ue = exact(P.y[i]);
+            e2 += (P.vx[i] - ue) * (P.vx[i] - ue);
+            umax = std::max(umax, std::abs(ue));
+            ++n;
+        }
+    return std::sqrt(e2 / n) / umax;
+}
+} // namespace
+
+TEST_CASE("Newtonian Poiseuille flow matches the parabola", "[regression][poiseuille]") {
+    // H/20, steady after 15 spin-up times. Measured L2 error 2.0 % (the Morris operator
+    // under-estimates the Laplacian by ~1.5 % at h = 1.5 dx, docs/validation.md); 3 %
+    // asserted.
+    const io::LoadedScene scene = load("poiseuille_newtonian");
+    Simulation sim(scene.spec);
+    while (sim.time() < 1.5 - 1e-12)
+        sim.step(1.5 - sim.time());
+    const real err =
+        profile_error(sim, [](real y) { return test::newtonian_poiseuille(y, 0.1, 0.08, 0.01); });
+    INFO("L2 error " << err);
+    CHECK(err < 0.03);
+    CHECK(sim.removed() == 0);
+    // Periodic: every particle still inside the period, none lost.
+    CHECK(sim.fluid_count() == 240);
+}
+
+TEST_CASE("Bingham Poiseuille flow: plug and sheared layers", "[regression][poiseuille]") {
+    // Coarse version of cases/poiseuille_bingham: a softer regularisation (m = 100 s,
+    // eta_max = 100 Pa s) so the viscous step is 10x larger. Checked against the exact
+    // profile of that regularised law (the SPH error: 3 % asserted) and against ideal
+    // Bingham (the regularisation error included: 10 % asserted).
+    const io::LoadedScene scene =
+        load("poiseuille_bingham", {"phase[0].m=100.0", "phase[0].eta_max=100.0"});
+    Simulation sim(scene.spec);
+    while (sim.time() < 1.5 - 1e-12)
+        sim.step(1.5 - sim.time());
+    const HerschelBulkleyPapanastasiou law{10.0, 1.0, 100.0, 100.0};
+    const real err_law =
+        profile_error(sim, [&](real y) { return test::hbp_poiseuille(y, 0.1, 80.0, law, 1.0); });
+    const real err_bingham = profile_error(
+        sim, [](real y) { return test::bingham_poiseuille(y, 0.1, 80.0, 10.0, 1.0); });
+    INFO("L2 error against the regularised law " << err_law << ", against Bingham " << err_bingham);
+    CHECK(err_law < 0.03);
+    CHECK(err_bingham < 0.10);
+    // The plug moves as a block: across |y - H/2| < 0.8 y_p the velocity varies by less
+    // than 1 % of the centre speed.
+    const Particles& P = sim.particles();
+    real lo = 1e9, hi = -1e9;
+    for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.kind[i] == Kind::fluid && std::abs(P.y[i] - 0.05) < 0.01) {
+            lo = std::min(lo, P.vx[i]);
+            hi = std::max(hi, P.vx[i]);
+        }
+    CHECK(hi - lo < 0.01 * hi);
+}

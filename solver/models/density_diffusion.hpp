@@ -15,12 +15,16 @@
 #pragma once
 
 #include "pair.hpp"
+#include "rheology.hpp"
 
 namespace sedisph {
 
 /// Constants of one phase that pair models need.
 struct PhaseConstants {
     real rho0, c0, inv_B, inv_gamma, nu;
+    bool non_newtonian = false;
+    HerschelBulkleyPapanastasiou hbp{};
+    MohrCoulombYield yield{};
 };
 
 struct NoDensityDiffusion {

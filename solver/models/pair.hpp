@@ -17,7 +17,7 @@ struct Pair {
     real m_j;          // [kg]
     real rho_i, rho_j; // [kg/m^3]
     real c_i, c_j;     // reference sound speeds of the two phases [m/s]
-    real nu_i, nu_j;   // kinematic viscosities [m^2/s]
+    real nu_ij;        // pair kinematic viscosity [m^2/s] (laminar term)
     real yi, yj;       // heights (for hydrostatic corrections) [m]
 };
 

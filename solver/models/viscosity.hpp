@@ -39,8 +39,9 @@ struct ArtificialViscosityMonaghan1992 {
 
 /// Morris, Fox & Zhu (1997) laminar viscosity, method.md eq. 4 term 3:
 ///   Dv_i/Dt += sum_j m_j 4 nu_ij (r_ij . grad_i W_ij) / ((rho_i + rho_j)(r_ij^2 + eta^2)) v_ij
-/// with nu_ij the arithmetic mean of the two kinematic viscosities [m^2/s] (the same
-/// value for one phase; the rheology issue brings harmonic pair means).
+/// with nu_ij the pair kinematic viscosity [m^2/s]: the arithmetic mean of the two
+/// phases' nu for Newtonian phases (one value within a phase), or eta_ij / rhobar_ij
+/// from the effective viscosities of models/rheology.hpp (harmonic or arithmetic mean).
 /// Valid for any nu; the viscous time-step limit dt_nu = 0.125 h^2 / nu_max applies.
 /// Reference: Morris, Fox & Zhu, J. Comput. Phys. 136 (1997) 214.
 struct ViscosityMorris1997 {
@@ -48,9 +49,8 @@ struct ViscosityMorris1997 {
     real eta2;
 
     void apply(const Pair& q, Acc& a) const {
-        const real nu_ij = 0.5 * (q.nu_i + q.nu_j);
         // r_ij . grad_i W_ij = F r^2
-        const real s = q.m_j * 4 * nu_ij * q.F * q.r2 / ((q.rho_i + q.rho_j) * (q.r2 + eta2));
+        const real s = q.m_j * 4 * q.nu_ij * q.F * q.r2 / ((q.rho_i + q.rho_j) * (q.r2 + eta2));
         a.ax += s * q.dvx;
         a.ay += s * q.dvy;
     }

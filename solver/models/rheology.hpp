@@ -1,0 +1,72 @@
+// Rheology of a phase: its effective dynamic viscosity eta from the strain rate.
+// method.md §4, eq. 12-16.
+//
+//   strain-rate tensor  gd_ab = du_a/dx_b + du_b/dx_a                      (eq. 12)
+//   magnitude           |gd| = sqrt(gd_ab gd_ab / 2)                        (eq. 13)
+//                       (2D: |gd|^2 = 2 (du/dx)^2 + 2 (dv/dy)^2 + (du/dy + dv/dx)^2)
+//
+// Newtonian: eta = mu (= rho0 nu of the phase). The empty, documented prototype.
+//
+// HerschelBulkleyPapanastasiou (Zhu, Kim & De Kee 2005; Papanastasiou 1987), eq. 15:
+//   eta = (tau_y / |gd|) (1 - exp(-m |gd|)) + mu0 |gd|^(n - 1),   capped at eta_max
+//   tau_y [Pa] yield stress, m [s] regularisation, mu0 [Pa s^n] consistency, n [-]
+//   flow index. Limits: |gd| -> 0: eta -> tau_y m (+ mu0 |gd|^(n-1), which for n < 1
+//   diverges: the cap eta_max [Pa s] bounds both); m -> inf: Herschel-Bulkley;
+//   n = 1: Bingham; tau_y = 0, n = 1: Newtonian with mu = mu0.
+//   The cap sets the viscous time step dt_nu = 0.125 h^2 rho / eta_max: it is the main
+//   speed/accuracy knob of non-Newtonian runs (docs/speed-accuracy.md).
+//
+// MohrCoulombYield, eq. 14:  tau_y = p sin(phi) + c cos(phi),  p clamped at 0
+//   phi internal friction angle, c [Pa] cohesion. p is the particle's pressure (total,
+//   or effective = total minus pore-water pressure in two-phase runs: a scene option).
+//
+// Pair viscosity between two particles of non-Newtonian phases, eq. 16:
+//   harmonic  eta_ij = 2 eta_i eta_j / (eta_i + eta_j)   (default; favours the weaker)
+//   arithmetic eta_ij = (eta_i + eta_j) / 2              (for comparison)
+#pragma once
+
+#include "../types.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sedisph {
+
+/// |gd| of eq. 13 from the 2D velocity gradient.
+inline real strain_rate_magnitude(real dudx, real dudy, real dvdx, real dvdy) {
+    const real s = dudy + dvdx;
+    return std::sqrt(2 * dudx * dudx + 2 * dvdy * dvdy + s * s);
+}
+
+struct MohrCoulombYield {
+    real sin_phi = 0;
+    real c_cos_phi = 0; // cohesion * cos(phi) [Pa]
+
+    real tau_y(real p) const { return std::max<real>(p, 0) * sin_phi + c_cos_phi; }
+};
+
+struct HerschelBulkleyPapanastasiou {
+    real mu0 = 1e-3;    // [Pa s^n]
+    real n = 1;         // [-]
+    real m = 100;       // [s]
+    real eta_max = 1e3; // [Pa s]
+
+    /// Effective viscosity [Pa s] at strain rate gd [1/s] and yield stress tau_y [Pa].
+    real eta(real gd, real tau_y) const {
+        real e;
+        if (gd * m < 1e-6) {
+            // (1 - exp(-m gd)) / gd -> m (1 - m gd / 2): no 0/0 at rest.
+            e = tau_y * m * (1 - 0.5 * m * gd);
+            e += (n == 1) ? mu0 : (gd > 0 ? mu0 * std::pow(gd, n - 1) : eta_max);
+        } else {
+            e = tau_y / gd * (-std::expm1(-m * gd)) + (n == 1 ? mu0 : mu0 * std::pow(gd, n - 1));
+        }
+        return std::min(e, eta_max);
+    }
+};
+
+inline real harmonic_mean(real a, real b) {
+    return a + b > 0 ? 2 * a * b / (a + b) : 0;
+}
+
+} // namespace sedisph
