@@ -3,7 +3,7 @@ include(Catch)
 
 add_executable(sedisph_tests test_main.cpp test_kernels.cpp test_cell_grid.cpp
                test_eos_integrator.cpp test_operators.cpp test_scene_reader.cpp
-               test_checkpoint.cpp)
+               test_checkpoint.cpp test_rheology.cpp)
 target_link_libraries(sedisph_tests PRIVATE sedisph_io Catch2::Catch2)
 target_compile_definitions(sedisph_tests PRIVATE SEDISPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 catch_discover_tests(sedisph_tests TEST_PREFIX "unit: ")
@@ -46,15 +46,6 @@ else()
            COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: pvpython not found; run scripts/install-deps.sh")
   set_tests_properties("paraview: pvpython opens run.pvd" PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED")
 endif()
-
-# `sedisph sweep` on a tiny tank (tests/sweep/): --list-commands, and a real 2-run sweep.
-add_test(NAME "sweep: --list-commands prints one runnable command per combination"
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/sweep_test.sh $<TARGET_FILE:sedisph>
-                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_list list)
-add_test(NAME "sweep: 2-run sweep writes sweep.csv, sweep.md and pareto.png"
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/sweep_test.sh $<TARGET_FILE:sedisph>
-                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_run run)
-
 
 # `sedisph sweep` on a tiny tank (tests/sweep/): --list-commands, and a real 2-run sweep.
 add_test(NAME "sweep: --list-commands prints one runnable command per combination"
