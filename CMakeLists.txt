@@ -48,6 +48,7 @@ endif()
 add_subdirectory(solver)
 add_subdirectory(io)
 add_subdirectory(postprocess)
+add_subdirectory(benchmarks) # option SEDISPH_BUILD_BENCHMARKS, in benchmarks/
 
 if(SEDISPH_BUILD_TESTS)
   enable_testing()

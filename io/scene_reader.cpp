@@ -5,8 +5,11 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstring>
+#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -261,6 +264,68 @@ std::vector<Section> table_array(Section& root, std::string_view k, const std::s
     return out;
 }
 
+/// toml++ 3.3 reaches __builtin_unreachable (undefined behaviour, found by fuzzing) when it
+/// tests most code points in U+00A1-U+0499 for whitespace, which it does for any non-ASCII
+/// character outside strings and comments. TOML allows none there, so such a character is
+/// reported here, located, before toml++ sees it. Returns {line, column} or {0, 0}.
+std::pair<int, int> first_stray_non_ascii(const std::string& t) {
+    std::size_t i = t.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0; // a UTF-8 byte-order mark
+    int line = 1;
+    std::size_t line_start = 0;
+    auto at = [&](std::size_t k, const char* s) { return t.compare(k, std::strlen(s), s) == 0; };
+    while (i < t.size()) {
+        const char c = t[i];
+        if (c == '\n') {
+            ++line;
+            line_start = ++i;
+        } else if (c == '#') {
+            while (i < t.size() && t[i] != '\n')
+                ++i;
+        } else if (at(i, "\"\"\"") || at(i, "'''")) {
+            const std::string close = t.substr(i, 3);
+            const bool basic = c == '"';
+            for (i += 3; i < t.size() && !at(i, close.c_str()); ++i) {
+                if (t[i] == '\n') {
+                    ++line;
+                    line_start = i + 1;
+                } else if (basic && t[i] == '\\') {
+                    // A line-ending backslash trims the whitespace after it, which toml++
+                    // tests character by character: a non-ASCII one there is stray too.
+                    std::size_t k = i + 1;
+                    while (k < t.size() && (t[k] == ' ' || t[k] == '\t' || t[k] == '\r'))
+                        ++k;
+                    if (k < t.size() && t[k] == '\n') {
+                        for (; k < t.size() && static_cast<unsigned char>(t[k]) < 0x80 &&
+                               std::isspace(static_cast<unsigned char>(t[k]));
+                             ++k)
+                            if (t[k] == '\n') {
+                                ++line;
+                                line_start = k + 1;
+                            }
+                        if (k < t.size() && static_cast<unsigned char>(t[k]) >= 0x80)
+                            return {line, static_cast<int>(k - line_start) + 1};
+                        i = k - 1;
+                    } else {
+                        ++i; // an escaped character
+                    }
+                }
+            }
+            i += 3;
+        } else if (c == '"' || c == '\'') {
+            for (++i; i < t.size() && t[i] != c && t[i] != '\n'; ++i)
+                if (c == '"' && t[i] == '\\')
+                    ++i;
+            if (i < t.size() && t[i] == c)
+                ++i;
+        } else if (static_cast<unsigned char>(c) >= 0x80) {
+            return {line, static_cast<int>(i - line_start) + 1};
+        } else {
+            ++i;
+        }
+    }
+    return {0, 0};
+}
+
 /// --set key.path=value: the value parsed as TOML (a bare word is taken as a string).
 void apply_override(toml::table& doc, const std::string& arg) {
     const SourceLocation where{"--set " + arg, 1, 1};
@@ -270,6 +335,8 @@ void apply_override(toml::table& doc, const std::string& arg) {
     const std::string path = arg.substr(0, eq), text = arg.substr(eq + 1);
     toml::table parsed;
     try {
+        if (first_stray_non_ascii(text).first != 0)
+            throw toml::parse_error("non-ASCII bare word", toml::source_position{}, nullptr);
         parsed = toml::parse("v = " + text, "--set " + arg);
     } catch (const toml::parse_error&) {
         parsed = toml::table{{"v", text}};
@@ -327,6 +394,12 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
     out.path = path;
     toml::table doc;
     try {
+        if (std::ifstream f{path, std::ios::binary}) {
+            const std::string text((std::istreambuf_iterator<char>(f)), {});
+            if (const auto [line, col] = first_stray_non_ascii(text); line != 0)
+                throw SceneError({path, line, col}, "(syntax)",
+                                 "a non-ASCII character outside a string or comment");
+        }
         doc = toml::parse_file(path);
     } catch (const toml::parse_error& e) {
         SourceLocation l = location_of(e.source(), path);
