@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# Fuzz the scene reader and sedisph-post's VTU/PVD reader with libFuzzer (clang++
+# -fsanitize=fuzzer,address,undefined), each for SECONDS (default 300), from a seed corpus
+# of the cases, the bad scenes and a small run's frames. Not part of CI (docs/reliability.md).
+#
+#   bash scripts/fuzz.sh [SECONDS]        build into build-fuzz/ and fuzz both targets
+#
+# A crash leaves its input in build-fuzz/artifacts/; keep it as a regression under
+# tests/fuzz_regressions/{scene,post}/ (read by the unit tests) and fix the reader.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-300}
+out=build-fuzz
+mkdir -p "$out/artifacts" "$out/corpus_scene" "$out/corpus_post"
+CXX=${CXX:-clang++}
+flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
+       -fno-sanitize-recover=undefined -I. -DNDEBUG)
+vtk_inc=$(ls -d /usr/include/vtk-9* | head -n 1)
+vtk_ver=${vtk_inc##*/vtk-}
+
+echo "fuzz.sh: building the targets in $out/"
+"$CXX" "${flags[@]}" fuzz/fuzz_scene.cpp io/scene_reader.cpp solver/builder.cpp \
+    solver/particles.cpp -ltbb -o "$out/fuzz_scene"
+"$CXX" "${flags[@]}" -isystem "$vtk_inc" fuzz/fuzz_post_reader.cpp postprocess/run_reader.cpp \
+    -lvtkIOXML-"$vtk_ver" -lvtkIOXMLParser-"$vtk_ver" -lvtkIOCore-"$vtk_ver" \
+    -lvtkCommonExecutionModel-"$vtk_ver" -lvtkCommonDataModel-"$vtk_ver" \
+    -lvtkCommonCore-"$vtk_ver" -lvtksys-"$vtk_ver" -o "$out/fuzz_post_reader"
+
+# Seeds: every scene we have; for the post reader a small run's frames and run.pvd, with
+# the target's mode byte in front (0: a .vtu frame, 1: a run.pvd).
+cp cases/*/scene.toml "$out/corpus_scene/" 2>/dev/null || true
+for f in cases/*/scene.toml tests/bad_scenes/*.toml tests/scenes/*.toml tests/fuzz_regressions/scene/*; do
+    [[ -f $f ]] && cp "$f" "$out/corpus_scene/$(echo "$f" | tr / _)"
+done
+sedisph=""
+for b in build/bin/sedisph build-rel/bin/sedisph; do [[ -x $b ]] && sedisph=$b && break; done
+if [[ -n $sedisph ]]; then
+    for c in true false; do
+        "$sedisph" run cases/hydrostatic/scene.toml -o "$out/seedrun_$c" --overwrite -q \
+            --set discretisation.dx=0.05 --set time.end=0.02 --set time.output_interval=0.01 \
+            --set output.compress=$c
+        for f in "$out/seedrun_$c"/frames/*.vtu; do
+            { printf '\x00'; cat "$f"; } >"$out/corpus_post/${c}_$(basename "$f")"
+        done
+        { printf '\x01'; cat "$out/seedrun_$c/run.pvd"; } >"$out/corpus_post/${c}_run.pvd"
+    done
+else
+    echo "fuzz.sh: no sedisph binary (build first) - the post reader starts from no seeds"
+fi
+for f in tests/fuzz_regressions/post/*; do [[ -f $f ]] && cp "$f" "$out/corpus_post/"; done
+
+for t in scene post_reader; do
+    corpus=$out/corpus_${t%_reader}
+    max_len=16384
+    [[ $t == post_reader ]] && max_len=120000
+    echo "fuzz.sh: fuzz_$t for $seconds s"
+    set +e
+    "$out/fuzz_$t" "$corpus" -max_total_time="$seconds" -max_len=$max_len -timeout=20 \
+        -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$out/artifacts/${t}_" \
+        2>&1 | tee "$out/fuzz_$t.log" | grep -E "^#[0-9]+.*(pulse|DONE)|ERROR|stat::|SUMMARY" 
+    rc=${PIPESTATUS[0]}
+    set -e
+    [[ $rc == 0 ]] || { echo "fuzz.sh: fuzz_$t found a problem (exit $rc): $out/artifacts/, $out/fuzz_$t.log"; exit 1; }
+done
+echo "fuzz.sh: no crash in ${seconds} s per target"
