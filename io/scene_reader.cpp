@@ -676,6 +676,7 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
                 wa.fail("points",
                         "two consecutive points coincide (point " + std::to_string(k) + ")");
         w.flip_normal = wa.boolean("flip_normal", false);
+        w.free_slip = wa.boolean("free_slip", false);
         w.motion = wa.string("motion", std::string());
         if (!w.motion.empty()) {
             for (std::size_t k = 0; k < s.motions.size(); ++k)
@@ -849,7 +850,8 @@ std::string resolved_toml(const SceneSpec& s, const std::string& git_revision) {
         o << "\n[[wall]]\npoints = [";
         for (std::size_t k = 0; k < w.points.size(); ++k)
             o << (k ? ", " : "") << vec(w.points[k]);
-        o << "]\nflip_normal = " << (w.flip_normal ? "true" : "false") << "\n";
+        o << "]\nflip_normal = " << (w.flip_normal ? "true" : "false")
+          << "\nfree_slip = " << (w.free_slip ? "true" : "false") << "\n";
         if (!w.motion.empty())
             o << "motion = " << quoted(w.motion) << "\n";
     }

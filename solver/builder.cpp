@@ -230,6 +230,7 @@ BuiltScene build_particles(const SceneSpec& scene) {
             const std::size_t i = P.size() - 1;
             P.phase[i] = ph;
             P.wall_dist[i] = depth[q];
+            P.free_slip[i] = w.free_slip ? 1 : 0;
             P.p[i] = dynamic ? p_wall : 0;
             // eps(z) of the repulsive force, method.md §5 (without the dynamic head).
             const real zr = (r.y - out.y_bottom) / hswl;

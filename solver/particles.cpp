@@ -22,6 +22,7 @@ void Particles::permute(std::span<const std::uint32_t> order) {
     permute_array(kind, order, sk);
     std::vector<std::uint8_t> s8;
     permute_array(phase, order, s8);
+    permute_array(free_slip, order, s8);
     std::vector<std::uint32_t> s32;
     permute_array(id, order, s32);
     std::vector<std::int16_t> s16;
@@ -33,6 +34,7 @@ void Particles::resize(std::size_t n) {
         a->resize(n);
     kind.resize(n);
     phase.resize(n);
+    free_slip.resize(n);
     id.resize(n);
     motion.resize(n);
 }

@@ -25,11 +25,12 @@ struct Particles {
     std::vector<std::uint32_t> id;   // stable through reordering and removal
 
     // Wall data (meaningful for kind == wall only).
-    std::vector<real> nx, ny;         // unit normal, towards the fluid
-    std::vector<real> x_ref, y_ref;   // position at t = 0 (motions are offsets of it)
-    std::vector<real> eps_z;          // repulsive walls: depth factor eps(z), method §5
-    std::vector<real> wall_dist;      // dynamic walls: distance behind the wall line [m]
-    std::vector<std::int16_t> motion; // index into SceneSpec::motions, -1 fixed
+    std::vector<real> nx, ny;            // unit normal, towards the fluid
+    std::vector<real> x_ref, y_ref;      // position at t = 0 (motions are offsets of it)
+    std::vector<real> eps_z;             // repulsive walls: depth factor eps(z), method §5
+    std::vector<real> wall_dist;         // dynamic walls: distance behind the wall line [m]
+    std::vector<std::uint8_t> free_slip; // walls: 1 = no viscous stress (a smooth gate)
+    std::vector<std::int16_t> motion;    // index into SceneSpec::motions, -1 fixed
 
     std::size_t size() const { return x.size(); }
 
@@ -43,7 +44,7 @@ struct Particles {
 
     /// Bytes held per particle by these arrays (for the memory report).
     static constexpr std::size_t bytes_per_particle() {
-        return 15 * sizeof(real) + sizeof(Kind) + sizeof(std::uint8_t) + sizeof(std::uint32_t) +
+        return 15 * sizeof(real) + sizeof(Kind) + 2 * sizeof(std::uint8_t) + sizeof(std::uint32_t) +
                sizeof(std::int16_t);
     }
 };

@@ -84,7 +84,8 @@ struct RatesLoop {
                     const real gd = strain_rate_magnitude(dudx, dudy, dvdx, dvdy);
                     out.strain_rate[i] = gd;
                     if (ph.non_newtonian) {
-                        const real tau_y = ph.yield.tau_y(s.p[i]);
+                        const real tau_y =
+                            ph.yield.tau_y(ph.yield_from_overburden ? out.overburden[i] : s.p[i]);
                         out.yield_stress[i] = tau_y;
                         out.eta[i] = ph.hbp.eta(gd, tau_y);
                     } else {
@@ -172,7 +173,9 @@ struct RatesLoop {
                 q.yj = s.y[j];
                 if constexpr (std::is_same_v<Viscosity, ViscosityMorris1997> &&
                               Boundary == BoundaryKind::dynamic) {
-                    if (wall_j) {
+                    if (wall_j && P.free_slip[j]) {
+                        // A free-slip wall exerts no viscous stress.
+                    } else if (wall_j) {
                         // No-slip at the wall line, not at the wall particle (Morris et
                         // al. 1997): the wall particle j, d_j behind the line, carries
                         // the extrapolated velocity v_w - (d_j/d_i)(v_i - v_w), so

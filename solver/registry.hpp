@@ -78,6 +78,8 @@ inline constexpr std::array rheology_names{
 inline constexpr std::array yield_pressure_names{
     NameEntry<YieldPressure>{"total", YieldPressure::total,
                              "tau_y from the particle's pressure, clamped at 0; default"},
+    NameEntry<YieldPressure>{"overburden", YieldPressure::overburden,
+                             "rho0 |g| (depth below the phase's surface in the particle's column)"},
     NameEntry<YieldPressure>{"effective", YieldPressure::effective,
                              "pressure minus the local pore-water pressure (two-phase runs)"},
 };

@@ -18,7 +18,7 @@ enum class ViscosityKind { none, artificial, laminar, laminar_sps };
 enum class BoundaryKind { repulsive, dynamic };
 enum class MotionKind { linear, sinusoidal };
 enum class RheologyKind { newtonian, hbp };
-enum class YieldPressure { total, effective };
+enum class YieldPressure { total, overburden, effective };
 enum class ViscosityAverage { harmonic, arithmetic };
 
 struct PhaseSpec {
@@ -54,7 +54,8 @@ struct FluidRegion {
 struct WallSpec {
     std::vector<Vec2> points;
     bool flip_normal = false;
-    std::string motion; // empty: fixed
+    bool free_slip = false; // no viscous stress from this wall (e.g. a smooth lifted gate)
+    std::string motion;     // empty: fixed
     int motion_index = -1;
     std::string label;
 };

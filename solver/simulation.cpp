@@ -51,6 +51,8 @@ Simulation::Simulation(SceneSpec scene)
         const TaitEos eos{ph.rho0, ph.c0, ph.gamma};
         PhaseConstants pc{ph.rho0, ph.c0, 1 / eos.B(), 1 / ph.gamma, ph.nu};
         pc.non_newtonian = ph.non_newtonian();
+        pc.yield_from_overburden = ph.yield_pressure == YieldPressure::overburden;
+        overburden_ = overburden_ || (ph.non_newtonian() && pc.yield_from_overburden);
         pc.hbp = {ph.mu0, ph.n, ph.m, ph.eta_max};
         pc.yield = {std::sin(ph.friction_angle * pi / 180),
                     ph.cohesion * std::cos(ph.friction_angle * pi / 180)};
@@ -177,7 +179,40 @@ void Simulation::prepare_neighbours(const real* x, const real* y, bool reorder) 
 }
 
 void Simulation::evaluate(const StateView& s) {
+    if (overburden_)
+        compute_overburden(s);
     rates_fn_(ctx_, s, rates_);
+}
+
+void Simulation::compute_overburden(const StateView& s) {
+    // The method's "pressure from the overburden above the particle" (method.md §4):
+    // p = rho0 |g| (y_top - y), with y_top the top of the particle's phase in its
+    // column of width dx (plus dx/2). Robust where the SPH pressure is not: thin,
+    // fast layers at a free surface have EOS pressures near zero or negative, which
+    // would leave them with no yield strength at all.
+    const std::size_t n = P_.size();
+    const real dx = scene_.dx, x0 = scene_.domain_min.x, g = std::abs(scene_.gravity.y);
+    const auto ncol = static_cast<std::size_t>((scene_.domain_max.x - x0) / dx) + 1;
+    const std::size_t nph = scene_.phases.size();
+    column_top_.assign(ncol * nph, -std::numeric_limits<real>::infinity());
+    auto column = [&](std::size_t i) {
+        const real c = std::floor((s.x[i] - x0) / dx);
+        return std::min<std::size_t>(c > 0 ? static_cast<std::size_t>(c) : 0, ncol - 1);
+    };
+    for (std::size_t i = 0; i < n; ++i) // a max: the same in any order
+        if (P_.kind[i] == Kind::fluid && std::isfinite(s.y[i])) {
+            real& top = column_top_[P_.phase[i] * ncol + column(i)];
+            top = std::max(top, s.y[i]);
+        }
+    rates_.overburden.resize(n);
+    parallel_for_each(n, [&](std::size_t i) {
+        rates_.overburden[i] =
+            P_.kind[i] == Kind::fluid
+                ? scene_.phases[P_.phase[i]].rho0 * g *
+                      std::max<real>(0, column_top_[P_.phase[i] * ncol + column(i)] + 0.5 * dx -
+                                            s.y[i])
+                : 0;
+    });
 }
 
 real Simulation::stable_dt(DtLimit& limit) const {

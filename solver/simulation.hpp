@@ -55,6 +55,8 @@ struct Rates {
     // Rheology (only sized when a phase is non-Newtonian): effective dynamic viscosity
     // [Pa s], |strain rate| [1/s] and yield stress [Pa] of each particle.
     std::vector<real> eta, strain_rate, yield_stress;
+    // Overburden pressure rho0 |g| (surface - y) [Pa], for yield_pressure = "overburden".
+    std::vector<real> overburden;
     void resize(std::size_t n);
 };
 
@@ -125,6 +127,7 @@ class Simulation {
     void evaluate(const StateView& s);
     void size_scratch();
     void wrap_periodic(real* x) const;
+    void compute_overburden(const StateView& s);
     void place_walls(real t, real* x, real* y, real* vx, real* vy) const;
     void update_pressure(const real* rho, real* p) const;
     real stable_dt(DtLimit& limit) const;
@@ -139,12 +142,14 @@ class Simulation {
     // Half-step state.
     std::vector<real> xh_, yh_, vxh_, vyh_, rhoh_, ph_;
     std::vector<real> eos_B_, eos_rho0_; // per phase
+    std::vector<real> column_top_;       // overburden scratch: top of each phase per column
     real t_ = 0, dt_ = 0;
     DtLimit limit_ = DtLimit::acoustic;
     long steps_ = 0;
     std::size_t removed_ = 0;
     double mean_neighbours_ = 0;
     real nu_max_ = 0;
+    bool overburden_ = false; // some phase takes its yield pressure from the overburden
 };
 
 } // namespace sedisph

@@ -24,7 +24,9 @@ TEST_CASE("HBP: finite limit tau_y m + mu0 at rest", "[rheology]") {
     CHECK(law.eta(1e-9, tau_y) == Approx(tau_y * 50 + 0.15).epsilon(1e-6));
     // Continuous across the series/exact switch at m gd = 1e-6.
     const real a = law.eta(0.99e-6 / 50, tau_y), b = law.eta(1.01e-6 / 50, tau_y);
-    CHECK(a == Approx(b).epsilon(1e-9));
+    // eta changes by ~m gd / 2 x 2 % = 1e-8 between the two points; the series error
+    // is O((m gd)^2) = 1e-12.
+    CHECK(a == Approx(b).epsilon(1e-7));
 }
 
 TEST_CASE("HBP: large strain rates give Herschel-Bulkley", "[rheology]") {

@@ -25,6 +25,7 @@ struct PhaseConstants {
     bool non_newtonian = false;
     HerschelBulkleyPapanastasiou hbp{};
     MohrCoulombYield yield{};
+    bool yield_from_overburden = false;
 };
 
 struct NoDensityDiffusion {
