@@ -230,7 +230,7 @@ fs::path self_dir() {
 const char* pareto_py =
     R"PY(# Written by `sedisph sweep`: the Pareto figure of sweep.csv (error against wall time).
 # Usage: /usr/bin/python3 pareto.py sweep.csv pareto.png
-import csv, os, sys
+import csv, os, sys, textwrap
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
@@ -240,27 +240,35 @@ src, out = sys.argv[1], sys.argv[2]
 rows = [r for r in csv.DictReader(open(src)) if r["error"] not in ("", "nan")]
 first = open(src).readline().strip().split(",")
 vary = first[1:first.index("status")]
-fig, ax = plt.subplots(figsize=(7, 4.5))
-t = [float(r["wall_seconds"]) for r in rows]
+# Label each point with the values that change across the sweep only.
+vary = [k for k in vary if len({r[k] for r in rows}) > 1] or vary
+# Left: wall time (noisy on a shared machine); right: the work, particles x steps x 2
+# force evaluations x mean neighbours (deterministic), each with its own Pareto front.
+fig, axes = plt.subplots(1, 2, figsize=(12, 4.8), sharey=True)
 e = [float(r["error"]) for r in rows]
-front = [r["pareto"] == "1" for r in rows]
-ax.scatter(t, e, c=["C3" if f else "C0" for f in front], zorder=3)
-for r, ti, ei in zip(rows, t, e):
-    label = ", ".join(f"{k.split('.')[-1]}={r[k]}" for k in vary)
-    ax.annotate(label, (ti, ei), fontsize=7, xytext=(4, 3), textcoords="offset points")
-pf = sorted((ti, ei) for ti, ei, f in zip(t, e, front) if f)
-if pf:
-    ax.plot([p[0] for p in pf], [p[1] for p in pf], "C3--", lw=1, label="Pareto front")
-    ax.legend()
-ax.set_xscale("log")
-ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
-ax.set_xlabel("wall time [s]")
 name = rows[0]["error_name"] if rows else "error"
-ax.set_ylabel(name)
+for ax, col, xlabel in [(axes[0], "wall_seconds", "wall time [s]"),
+                        (axes[1], "pair_evaluations", "pair evaluations (deterministic work)")]:
+    t = [float(r[col]) for r in rows]
+    front = [not any((tj <= ti and ej <= ei and (tj < ti or ej < ei))
+                     for tj, ej in zip(t, e)) for ti, ei in zip(t, e)]
+    ax.scatter(t, e, c=["C3" if f else "C0" for f in front], zorder=3)
+    for r, ti, ei in zip(rows, t, e):
+        label = ", ".join(f"{k.split('.')[-1]}={r[k]}" for k in vary)
+        ax.annotate(label, (ti, ei), fontsize=7, xytext=(4, 3), textcoords="offset points")
+    pf = sorted((ti, ei) for ti, ei, f in zip(t, e, front) if f)
+    if pf:
+        ax.plot([p[0] for p in pf], [p[1] for p in pf], "C3--", lw=1, label="Pareto front")
+        ax.legend()
+    if t and max(t) > 10 * min(t):
+        ax.set_xscale("log")
+        ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+    ax.set_xlabel(xlabel)
+    ax.grid(True, which="both", alpha=0.3)
+axes[0].set_ylabel(name)
 title = os.path.join(os.path.dirname(os.path.abspath(src)), "title.txt")
 if os.path.exists(title):
-    ax.set_title(open(title).read().strip(), fontsize=7)
-ax.grid(True, which="both", alpha=0.3)
+    fig.suptitle(textwrap.fill(open(title).read().strip(), 150), fontsize=8)
 fig.tight_layout()
 fig.savefig(out, dpi=120)
 )PY";
@@ -475,6 +483,8 @@ int run_sweep(const SweepOptions& o) {
         std::vector<std::array<double, 5>> m; // rmse, max_abs, mean_rel, max_rel, n
         double error = NAN;
         bool pareto = false;
+        /// Deterministic work: particles x steps x force evaluations x mean neighbours.
+        double work() const { return particles * steps * 2 * nb; }
     };
     std::vector<Row> rows(cases.size());
     bool all_ok = true;
@@ -534,7 +544,7 @@ int run_sweep(const SweepOptions& o) {
     for (const auto& a : axes)
         csv << "," << a.key;
     csv << ",status,particles,steps,wall_seconds,particle_steps_per_second,peak_rss_bytes,"
-           "mean_neighbours,output_fraction";
+           "mean_neighbours,output_fraction,pair_evaluations";
     for (const auto& m : metrics)
         for (const char* q : {"rmse", "max_abs", "mean_rel", "max_rel", "n"})
             csv << "," << m.name << "_" << q;
@@ -546,7 +556,7 @@ int run_sweep(const SweepOptions& o) {
             csv << "," << (v.find_first_of(",\"") == std::string::npos ? v : "\"" + v + "\"");
         csv << "," << r.status << "," << fmt(r.particles, 10) << "," << fmt(r.steps, 10) << ","
             << fmt(r.wall, 6) << "," << fmt(r.psps, 6) << "," << fmt(r.rss, 10) << ","
-            << fmt(r.nb, 4) << "," << fmt(r.out_frac, 3);
+            << fmt(r.nb, 4) << "," << fmt(r.out_frac, 3) << "," << fmt(r.work(), 6);
         for (const auto& m : r.m)
             for (double v : m)
                 csv << "," << fmt(v, 6);
@@ -563,14 +573,17 @@ int run_sweep(const SweepOptions& o) {
     if (!metrics.empty())
         md << " Error: `" << error_name << "` (sedisph-post compare against "
            << metrics[0].reference.filename().string() << ").";
-    md << " P: on the Pareto front (no other run is both faster and more accurate).\n\n|";
+    md << " Pair evaluations: particles x steps x 2 force evaluations x mean neighbours, the "
+          "deterministic work (wall times on a shared machine are noisy). P: on the Pareto front "
+          "of wall time (no other run is both faster and more accurate).\n\n|";
     for (const auto& a : axes)
         md << " " << a.key << " |";
-    md << " status | particles | steps | wall [s] | particle-steps/s | peak RSS [MB] |";
+    md << " status | particles | steps | pair evaluations | wall [s] | particle-steps/s | peak "
+          "RSS [MB] |";
     for (const auto& m : metrics)
         md << " " << m.name << " " << m.error << " | " << m.name << " max_rel |";
     md << " P |\n|";
-    for (std::size_t i = 0; i < axes.size() + 6 + 2 * metrics.size() + 1; ++i)
+    for (std::size_t i = 0; i < axes.size() + 7 + 2 * metrics.size() + 1; ++i)
         md << "---|";
     md << "\n";
     for (std::size_t k = 0; k < cases.size(); ++k) {
@@ -579,7 +592,8 @@ int run_sweep(const SweepOptions& o) {
         for (const auto& v : cases[k].values)
             md << " " << v << " |";
         md << " " << r.status << " | " << fmt(r.particles, 10) << " | " << fmt(r.steps, 10) << " | "
-           << fmt(r.wall, 3) << " | " << fmt(r.psps, 3) << " | " << fmt(r.rss / 1e6, 3) << " |";
+           << fmt(r.work(), 3) << " | " << fmt(r.wall, 3) << " | " << fmt(r.psps, 3) << " | "
+           << fmt(r.rss / 1e6, 3) << " |";
         for (std::size_t mi = 0; mi < metrics.size(); ++mi) {
             const auto* it =
                 std::find(std::begin(metric_keys), std::end(metric_keys), metrics[mi].error);
