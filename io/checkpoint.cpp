@@ -19,8 +19,8 @@ constexpr std::uint32_t byte_order_mark = 0x01020304u;
 // Every array of Particles is listed here. If Particles gains an array, the byte count
 // below no longer matches and this fails to compile: add the array to both lists.
 static_assert(Particles::bytes_per_particle() == 15 * sizeof(real) + sizeof(Kind) +
-                                                     2 * sizeof(std::uint8_t) + sizeof(std::uint32_t) +
-                                                     sizeof(std::int16_t),
+                                                     2 * sizeof(std::uint8_t) +
+                                                     sizeof(std::uint32_t) + sizeof(std::int16_t),
               "Particles changed: update the checkpoint's array list (io/checkpoint.cpp)");
 
 template <class F> void for_each_array(Particles& P, F&& f) {

@@ -266,8 +266,9 @@ std::vector<Section> table_array(Section& root, std::string_view k, const std::s
 
 /// toml++ 3.3 reaches __builtin_unreachable (undefined behaviour, found by fuzzing) when it
 /// tests most code points in U+00A1-U+0499 for whitespace, which it does for any non-ASCII
-/// character outside strings and comments. TOML allows none there, so such a character is
-/// reported here, located, before toml++ sees it. Returns {line, column} or {0, 0}.
+/// character outside strings and comments, and after a backslash in a string. TOML allows none
+/// there, so such a character is reported here, located, before toml++ sees it. Returns {line,
+/// column} or {0, 0}.
 std::pair<int, int> first_stray_non_ascii(const std::string& t) {
     std::size_t i = t.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0; // a UTF-8 byte-order mark
     int line = 1;
@@ -289,32 +290,32 @@ std::pair<int, int> first_stray_non_ascii(const std::string& t) {
                     ++line;
                     line_start = i + 1;
                 } else if (basic && t[i] == '\\') {
-                    // A line-ending backslash trims the whitespace after it, which toml++
-                    // tests character by character: a non-ASCII one there is stray too.
+                    // toml++ tests the characters after a backslash for whitespace (to trim
+                    // it at a line end), so a non-ASCII one there is stray too.
                     std::size_t k = i + 1;
-                    while (k < t.size() && (t[k] == ' ' || t[k] == '\t' || t[k] == '\r'))
-                        ++k;
-                    if (k < t.size() && t[k] == '\n') {
-                        for (; k < t.size() && static_cast<unsigned char>(t[k]) < 0x80 &&
-                               std::isspace(static_cast<unsigned char>(t[k]));
-                             ++k)
-                            if (t[k] == '\n') {
-                                ++line;
-                                line_start = k + 1;
-                            }
-                        if (k < t.size() && static_cast<unsigned char>(t[k]) >= 0x80)
-                            return {line, static_cast<int>(k - line_start) + 1};
-                        i = k - 1;
-                    } else {
-                        ++i; // an escaped character
-                    }
+                    for (; k < t.size() && static_cast<unsigned char>(t[k]) < 0x80 &&
+                           std::isspace(static_cast<unsigned char>(t[k]));
+                         ++k)
+                        if (t[k] == '\n') {
+                            ++line;
+                            line_start = k + 1;
+                        }
+                    if (k < t.size() && static_cast<unsigned char>(t[k]) >= 0x80)
+                        return {line, static_cast<int>(k - line_start) + 1};
+                    i = k == i + 1 ? k : k - 1; // past an escaped character, or the blanks
                 }
             }
             i += 3;
         } else if (c == '"' || c == '\'') {
             for (++i; i < t.size() && t[i] != c && t[i] != '\n'; ++i)
-                if (c == '"' && t[i] == '\\')
+                if (c == '"' && t[i] == '\\') {
+                    std::size_t k = i + 1;
+                    while (k < t.size() && (t[k] == ' ' || t[k] == '\t'))
+                        ++k;
+                    if (k < t.size() && static_cast<unsigned char>(t[k]) >= 0x80)
+                        return {line, static_cast<int>(k - line_start) + 1};
                     ++i;
+                }
             if (i < t.size() && t[i] == c)
                 ++i;
         } else if (static_cast<unsigned char>(c) >= 0x80) {
@@ -398,7 +399,8 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
             const std::string text((std::istreambuf_iterator<char>(f)), {});
             if (const auto [line, col] = first_stray_non_ascii(text); line != 0)
                 throw SceneError({path, line, col}, "(syntax)",
-                                 "a non-ASCII character outside a string or comment");
+                                 "a non-ASCII character outside a string or comment, or after a "
+                                 "backslash");
         }
         doc = toml::parse_file(path);
     } catch (const toml::parse_error& e) {

@@ -36,8 +36,8 @@ sedisph=""
 for b in build/bin/sedisph build-rel/bin/sedisph; do [[ -x $b ]] && sedisph=$b && break; done
 if [[ -n $sedisph ]]; then
     for c in true false; do
-        "$sedisph" run cases/hydrostatic/scene.toml -o "$out/seedrun_$c" --overwrite -q \
-            --set discretisation.dx=0.05 --set time.end=0.02 --set time.output_interval=0.01 \
+        "$sedisph" run tests/scenes/free_fall.toml -o "$out/seedrun_$c" --overwrite -q \
+            --set discretisation.dx=0.01 --set time.end=0.02 --set time.output_interval=0.01 \
             --set output.compress=$c
         for f in "$out/seedrun_$c"/frames/*.vtu; do
             { printf '\x00'; cat "$f"; } >"$out/corpus_post/${c}_$(basename "$f")"
@@ -52,7 +52,7 @@ for f in tests/fuzz_regressions/post/*; do [[ -f $f ]] && cp "$f" "$out/corpus_p
 for t in scene post_reader; do
     corpus=$out/corpus_${t%_reader}
     max_len=16384
-    [[ $t == post_reader ]] && max_len=120000
+    [[ $t == post_reader ]] && max_len=32768
     echo "fuzz.sh: fuzz_$t for $seconds s"
     set +e
     "$out/fuzz_$t" "$corpus" -max_total_time="$seconds" -max_len=$max_len -timeout=20 \
