@@ -124,24 +124,25 @@ class CellGrid {
         const std::int64_t cy = static_cast<std::int64_t>(c) / ncx_;
         const std::int64_t cx = static_cast<std::int64_t>(c) - cy * ncx_;
         const real xi = x[i], yi = y[i], r2max = radius * radius;
-        auto scan = [&](std::int64_t row, std::int64_t x0, std::int64_t x1, auto periodic) {
-            const index kb = start_[static_cast<std::size_t>(row * ncx_ + x0)];
-            const index ke = start_[static_cast<std::size_t>(row * ncx_ + x1 + 1)];
-            for (index k = kb; k < ke; ++k) {
-                const index j = sorted_[k];
-                real dx = xi - x[j];
-                if constexpr (decltype(periodic)::value) {
-                    if (dx > 0.5 * period_)
-                        dx -= period_;
-                    else if (dx < -0.5 * period_)
-                        dx += period_;
-                }
-                const real dy = yi - y[j];
-                const real r2 = dx * dx + dy * dy;
-                if (r2 < r2max && j != i)
-                    f(static_cast<std::size_t>(j), dx, dy, r2);
-            }
-        };
+        auto scan = [&](std::int64_t row, std::int64_t x0, std::int64_t x1, auto periodic)
+                        SEDISPH_LAMBDA_INLINE {
+                            const index kb = start_[static_cast<std::size_t>(row * ncx_ + x0)];
+                            const index ke = start_[static_cast<std::size_t>(row * ncx_ + x1 + 1)];
+                            for (index k = kb; k < ke; ++k) {
+                                const index j = sorted_[k];
+                                real dx = xi - x[j];
+                                if constexpr (decltype(periodic)::value) {
+                                    if (dx > 0.5 * period_)
+                                        dx -= period_;
+                                    else if (dx < -0.5 * period_)
+                                        dx += period_;
+                                }
+                                const real dy = yi - y[j];
+                                const real r2 = dx * dx + dy * dy;
+                                if (r2 < r2max && j != i)
+                                    f(static_cast<std::size_t>(j), dx, dy, r2);
+                            }
+                        };
         for (std::int64_t row = std::max<std::int64_t>(cy - 1, 0);
              row <= std::min<std::int64_t>(cy + 1, ncy_ - 1); ++row) {
             if (!periodic_) {

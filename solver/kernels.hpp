@@ -40,7 +40,7 @@ class CubicSpline {
     real h() const { return h_; }
     real support() const { return 2 * h_; }
 
-    real value(real r) const {
+    SEDISPH_INLINE real value(real r) const {
         const real q = r * inv_h_;
         if (q < 1)
             return alpha_ * (1 - 1.5 * q * q + 0.75 * q * q * q);
@@ -52,7 +52,7 @@ class CubicSpline {
     }
 
     /// (1/r) dW/dr; finite as r -> 0 (limit -3 alpha / h^2).
-    real grad_factor(real r) const {
+    SEDISPH_INLINE real grad_factor(real r) const {
         const real q = r * inv_h_;
         const real c = alpha_ * inv_h_ * inv_h_;
         if (q < 1)
@@ -76,7 +76,7 @@ class WendlandC2 {
     real h() const { return h_; }
     real support() const { return 2 * h_; }
 
-    real value(real r) const {
+    SEDISPH_INLINE real value(real r) const {
         const real q = r * inv_h_;
         if (q >= 2)
             return 0;
@@ -86,7 +86,7 @@ class WendlandC2 {
     }
 
     /// (1/r) dW/dr = alpha (-5 q (1 - q/2)^3) / (q h^2): the q cancels, no singularity.
-    real grad_factor(real r) const {
+    SEDISPH_INLINE real grad_factor(real r) const {
         const real q = r * inv_h_;
         if (q >= 2)
             return 0;

@@ -121,7 +121,7 @@ struct RatesLoop {
             real max_mu = 0;
             unsigned count = 0;
 
-            auto pair = [&](std::size_t j, real dx, real dy, real r2) {
+            auto pair = [&](std::size_t j, real dx, real dy, real r2) SEDISPH_LAMBDA_INLINE {
                 ++count;
                 const bool wall_j = P.kind[j] == Kind::wall;
                 Pair q;
@@ -166,7 +166,7 @@ struct RatesLoop {
                     const real eta_ij =
                         harmonic ? harmonic_mean(eta_i, eta_j) : 0.5 * (eta_i + eta_j);
                     q.nu_ij = eta_ij / (0.5 * (rho_i + q.rho_j));
-                } else {
+                } else if constexpr (std::is_same_v<Viscosity, ViscosityMorris1997>) {
                     q.nu_ij = 0.5 * (ph_i.nu + ph_j.nu);
                 }
                 q.yi = y_i;

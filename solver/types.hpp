@@ -10,6 +10,12 @@
 #include <cmath>
 #include <cstdint>
 
+/// For the small functions of the neighbour loop (kernels, pair models): GCC stops
+/// inlining them once the loop body grows, which cost the force loop 38 % (measured with
+/// benchmarks/bench_solver.cpp), so the hot ones say so explicitly.
+#define SEDISPH_INLINE [[gnu::always_inline]] inline
+#define SEDISPH_LAMBDA_INLINE __attribute__((always_inline))
+
 namespace sedisph {
 
 using real = double;

@@ -179,3 +179,88 @@ TEST_CASE("Bingham Poiseuille flow: plug and sheared layers", "[regression][pois
         }
     CHECK(hi - lo < 0.01 * hi);
 }
+
+TEST_CASE("granular collapse: the paper's qualitative findings (coarse)",
+          "[regression][granular]") {
+    // cases/granular_collapse_lajeunesse at l0/20 (240 bead particles), 0.45 s. The facts
+    // of method.md §8: motion starts at the gate side, a core in the corner of back wall
+    // and bed never moves, surface particles are the fastest, and the deposit stops.
+    const real l0 = 0.053, h0 = 0.0318;
+    const io::LoadedScene scene =
+        load("granular_collapse_lajeunesse", {"discretisation.dx=0.00265", "time.end=0.45"});
+    Simulation sim(scene.spec);
+    const std::size_t n0 = sim.particles().size();
+    std::vector<Vec2> start(n0);
+    std::vector<real> vmax(n0, 0);
+    const Particles& P = sim.particles();
+    for (std::size_t i = 0; i < P.size(); ++i)
+        start[P.id[i]] = {P.x[i], P.y[i]};
+    bool first_motion_seen = false;
+    real ke_max = 0, front_at_040 = 0;
+    for (int frame = 1; frame <= 45; ++frame) {
+        const real t = 0.01 * frame;
+        while (sim.time() < t - 1e-12)
+            sim.step(t - sim.time());
+        REQUIRE(!sim.check_state());
+        real sum_x0 = 0, sum_y0 = 0;
+        int moving = 0, fluid = 0;
+        std::size_t fastest = 0;
+        real vfast = -1, front = 0;
+        for (std::size_t i = 0; i < P.size(); ++i) {
+            if (P.kind[i] != Kind::fluid)
+                continue;
+            ++fluid;
+            const real v = std::hypot(P.vx[i], P.vy[i]);
+            vmax[P.id[i]] = std::max(vmax[P.id[i]], v);
+            front = std::max(front, P.x[i]);
+            if (v > vfast) {
+                vfast = v;
+                fastest = i;
+            }
+            if (v > 0.02) {
+                ++moving;
+                sum_x0 += start[P.id[i]].x;
+                sum_y0 += start[P.id[i]].y;
+            }
+        }
+        ke_max = std::max(ke_max, sim.diagnostics().kinetic_energy);
+        if (!first_motion_seen && moving >= fluid / 20) {
+            first_motion_seen = true;
+            INFO("first motion at t = " << t << ": mean start " << sum_x0 / moving << ", "
+                                        << sum_y0 / moving);
+            CHECK(sum_x0 / moving > 0.6 * l0); // next to the gate, not the back wall
+        }
+        if (frame == 20) {
+            // Surface particles move fastest: the fastest is at the top of its column.
+            real top = -1;
+            for (std::size_t i = 0; i < P.size(); ++i)
+                if (P.kind[i] == Kind::fluid && std::abs(P.x[i] - P.x[fastest]) < scene.spec.dx)
+                    top = std::max(top, P.y[i]);
+            CHECK(P.y[fastest] > top - 2 * scene.spec.dx);
+        }
+        if (frame == 40)
+            front_at_040 = front;
+        if (frame == 45) {
+            // At rest: kinetic energy down to 1 % of its peak, front no longer advancing.
+            CHECK(sim.diagnostics().kinetic_energy < 0.01 * ke_max);
+            CHECK(front - front_at_040 < 0.5 * scene.spec.dx);
+        }
+    }
+    CHECK(first_motion_seen);
+    // The static core: every particle that started in the corner triangle
+    // x0/l0 + y0/h0 < 0.5 never exceeded 1 cm/s (the surface reached ~0.5 m/s).
+    int corner = 0, static_count = 0;
+    for (std::size_t id = 0; id < n0; ++id) {
+        if (start[id].x < 0 || start[id].x > l0 || start[id].y < 0 || start[id].y > h0)
+            continue; // a wall particle
+        if (vmax[id] < 0.01)
+            ++static_count;
+        if (start[id].x / l0 + start[id].y / h0 < 0.5) {
+            ++corner;
+            INFO("corner particle at " << start[id].x << ", " << start[id].y);
+            CHECK(vmax[id] < 0.01);
+        }
+    }
+    CHECK(corner > 10);
+    CHECK(static_count > corner);
+}

@@ -30,7 +30,7 @@ struct PhaseConstants {
 
 struct NoDensityDiffusion {
     static constexpr bool active = false;
-    void apply(const Pair&, Acc&, const PhaseConstants&) const {}
+    SEDISPH_INLINE void apply(const Pair&, Acc&, const PhaseConstants&) const {}
 };
 
 struct DensityDiffusionMolteni2009 {
@@ -38,7 +38,7 @@ struct DensityDiffusionMolteni2009 {
     real delta_h; // delta * h [m]
     real eta2;
 
-    void apply(const Pair& q, Acc& a, const PhaseConstants& ph) const {
+    SEDISPH_INLINE void apply(const Pair& q, Acc& a, const PhaseConstants& ph) const {
         const real psi = 2 * (q.rho_j - q.rho_i);
         // r_ji . grad_i W_ij = -F r^2 (>= 0)
         a.drho += delta_h * ph.c0 * psi * (-q.F * q.r2) / (q.r2 + eta2) * q.m_j / q.rho_j;
@@ -51,7 +51,7 @@ struct DensityDiffusionFourtakas2019 {
     real eta2;
     real g; // |gravity| [m/s^2], acting along -y
 
-    void apply(const Pair& q, Acc& a, const PhaseConstants& ph) const {
+    SEDISPH_INLINE void apply(const Pair& q, Acc& a, const PhaseConstants& ph) const {
         // (1 + x)^(1/gamma) - 1 with x = rho0 g (y_i - y_j) / B ~ 1e-3: a three-term
         // series is exact to round-off there and avoids a pow() per pair.
         const real x = ph.rho0 * g * (q.yi - q.yj) * ph.inv_B;

@@ -31,8 +31,8 @@ struct RepulsiveWallMonaghanKos1999 {
 
     /// n: the wall particle's normal; eps_z its depth factor; (vbx, vby) its velocity;
     /// c0 the fluid particle's sound speed, a_coef = 0.01 c0^2 / h.
-    void apply(const Pair& q, Acc& a, real nxb, real nyb, real eps_z, real vbx, real vby, real c0,
-               real a_coef) const {
+    SEDISPH_INLINE void apply(const Pair& q, Acc& a, real nxb, real nyb, real eps_z, real vbx,
+                              real vby, real c0, real a_coef) const {
         const real psi = q.dx * nxb + q.dy * nyb;
         if (psi <= 0)
             return;

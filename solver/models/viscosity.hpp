@@ -10,7 +10,7 @@ namespace sedisph {
 /// Inviscid: the empty stand-in.
 struct NoViscosity {
     static constexpr const char* name = "none";
-    void apply(const Pair&, Acc&) const {}
+    SEDISPH_INLINE void apply(const Pair&, Acc&) const {}
 };
 
 /// Monaghan (1992) artificial viscosity:
@@ -25,7 +25,7 @@ struct ArtificialViscosityMonaghan1992 {
     static constexpr const char* name = "artificial";
     real alpha, h, eta2;
 
-    void apply(const Pair& q, Acc& a) const {
+    SEDISPH_INLINE void apply(const Pair& q, Acc& a) const {
         const real vr = q.dvx * q.dx + q.dvy * q.dy;
         if (vr >= 0)
             return;
@@ -48,7 +48,7 @@ struct ViscosityMorris1997 {
     static constexpr const char* name = "laminar";
     real eta2;
 
-    void apply(const Pair& q, Acc& a) const {
+    SEDISPH_INLINE void apply(const Pair& q, Acc& a) const {
         // r_ij . grad_i W_ij = F r^2
         const real s = q.m_j * 4 * q.nu_ij * q.F * q.r2 / ((q.rho_i + q.rho_j) * (q.r2 + eta2));
         a.ax += s * q.dvx;
