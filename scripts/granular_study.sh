@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The granular-collapse study of cases/granular_collapse_lajeunesse/README.md: the case at
+# two resolutions and its sensitivity to mu0, m and eta_max (coarse), then results.md and
+# the static-core figure. --reuse keeps run folders that already hold a summary.json.
+# About 25 minutes on 2 cores without --reuse.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BIN=build/bin
+SCENE=cases/granular_collapse_lajeunesse/scene.toml
+OUT=runs/granular
+reuse=${1:-}
+mkdir -p "$OUT" docs/figures
+coarse=(--set discretisation.dx=0.00265 --set time.end=0.5)
+run() { # name, then --set arguments
+    local name=$1; shift
+    if [[ $reuse == --reuse && -f $OUT/$name/summary.json ]]; then return; fi
+    $BIN/sedisph run "$SCENE" -o "$OUT/$name" --overwrite -q "$@"
+}
+run coarse "${coarse[@]}"
+run coarse_mu0_1.5 "${coarse[@]}" --set "phase[0].mu0=1.5"
+run coarse_m10 "${coarse[@]}" --set "phase[0].m=10.0"
+run coarse_m200 "${coarse[@]}" --set "phase[0].m=200.0"
+run coarse_eta_max_5000 "${coarse[@]}" --set "phase[0].eta_max=5000.0"
+run fine --set time.end=0.5
+for r in "$OUT"/*/; do
+    $BIN/sedisph-post -q front "$r" --phase beads -o "$r/front.csv"
+done
+/usr/bin/python3 scripts/granular_results.py "$OUT" > cases/granular_collapse_lajeunesse/results.md
+echo "wrote cases/granular_collapse_lajeunesse/results.md and docs/figures/granular_static_core.png"
