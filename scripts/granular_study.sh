@@ -2,7 +2,7 @@
 # The granular-collapse study of cases/granular_collapse_lajeunesse/README.md: the case at
 # two resolutions and its sensitivity to mu0, m and eta_max (coarse), then results.md and
 # the static-core figure. --reuse keeps run folders that already hold a summary.json.
-# About 25 minutes on 2 cores without --reuse.
+# About 35 minutes on 2 cores without --reuse (the l0/40 run alone ~25).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=build/bin
