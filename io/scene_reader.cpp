@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -327,6 +328,31 @@ std::pair<int, int> first_stray_non_ascii(const std::string& t) {
     return {0, 0};
 }
 
+/// The code points that toml++ 3.3 cannot test for whitespace (see above):
+/// U+00A1-U+0499 and U+2C1E-U+3017 except U+3000. If the text holds any, a copy with each
+/// replaced by as many 'x' as it has UTF-8 bytes, so toml++ can check the structure safely.
+std::optional<std::string> defused_copy(const std::string& t) {
+    std::optional<std::string> out;
+    for (std::size_t i = 0; i < t.size();) {
+        const auto b = static_cast<unsigned char>(t[i]);
+        const std::size_t len = b < 0x80 ? 1 : b >= 0xF0 ? 4 : b >= 0xE0 ? 3 : b >= 0xC0 ? 2 : 1;
+        if (len == 1 || i + len > t.size()) {
+            ++i;
+            continue;
+        }
+        char32_t c = b & (0xFF >> (len + 1));
+        for (std::size_t k = 1; k < len; ++k)
+            c = (c << 6) | (static_cast<unsigned char>(t[i + k]) & 0x3F);
+        if ((c >= 0xA1 && c <= 0x499) || (c >= 0x2C1E && c <= 0x3017 && c != 0x3000)) {
+            if (!out)
+                out = t;
+            out->replace(i, len, len, 'x');
+        }
+        i += len;
+    }
+    return out;
+}
+
 /// --set key.path=value: the value parsed as TOML (a bare word is taken as a string).
 void apply_override(toml::table& doc, const std::string& arg) {
     const SourceLocation where{"--set " + arg, 1, 1};
@@ -338,6 +364,8 @@ void apply_override(toml::table& doc, const std::string& arg) {
     try {
         if (first_stray_non_ascii(text).first != 0)
             throw toml::parse_error("non-ASCII bare word", toml::source_position{}, nullptr);
+        if (const auto copy = defused_copy(text))
+            (void)toml::parse("v = " + *copy, "--set " + arg);
         parsed = toml::parse("v = " + text, "--set " + arg);
     } catch (const toml::parse_error&) {
         parsed = toml::table{{"v", text}};
@@ -401,6 +429,10 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
                 throw SceneError({path, line, col}, "(syntax)",
                                  "a non-ASCII character outside a string or comment, or after a "
                                  "backslash");
+            // A malformed document can make toml++ read a character where this scan saw a
+            // string: its structure is checked first on a copy without such characters.
+            if (const auto copy = defused_copy(text))
+                (void)toml::parse(*copy, path);
         }
         doc = toml::parse_file(path);
     } catch (const toml::parse_error& e) {
