@@ -80,17 +80,17 @@ struct RatesLoop {
                     sps.stress_over_rho2(dudx, 0.5 * (dudy + dvdx), dvdy, s.rho[i], out.txx[i],
                                          out.txy[i], out.tyy[i]);
                 if constexpr (NonNewtonian) {
-                    const PhaseConstants& ph = ctx.phases[P.phase[i]];
+                    const PhaseRheology& rh = ctx.rheology[P.phase[i]];
                     const real gd = strain_rate_magnitude(dudx, dudy, dvdx, dvdy);
                     out.strain_rate[i] = gd;
-                    if (ph.non_newtonian) {
+                    if (rh.non_newtonian) {
                         const real tau_y =
-                            ph.yield.tau_y(ph.yield_from_overburden ? out.overburden[i] : s.p[i]);
+                            rh.yield.tau_y(rh.yield_from_overburden ? out.overburden[i] : s.p[i]);
                         out.yield_stress[i] = tau_y;
-                        out.eta[i] = ph.hbp.eta(gd, tau_y);
+                        out.eta[i] = rh.hbp.eta(gd, tau_y);
                     } else {
                         out.yield_stress[i] = 0;
-                        out.eta[i] = s.rho[i] * ph.nu;
+                        out.eta[i] = s.rho[i] * ctx.phases[P.phase[i]].nu;
                     }
                 }
             });

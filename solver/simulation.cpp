@@ -49,14 +49,15 @@ Simulation::Simulation(SceneSpec scene)
     ctx_.inv_2g_hswl = g > 0 ? 1 / (2 * g * built_.still_water_level) : 0;
     for (const PhaseSpec& ph : scene_.phases) {
         const TaitEos eos{ph.rho0, ph.c0, ph.gamma};
-        PhaseConstants pc{ph.rho0, ph.c0, 1 / eos.B(), 1 / ph.gamma, ph.nu};
-        pc.non_newtonian = ph.non_newtonian();
-        pc.yield_from_overburden = ph.yield_pressure == YieldPressure::overburden;
-        overburden_ = overburden_ || (ph.non_newtonian() && pc.yield_from_overburden);
-        pc.hbp = {ph.mu0, ph.n, ph.m, ph.eta_max};
-        pc.yield = {std::sin(ph.friction_angle * pi / 180),
-                    ph.cohesion * std::cos(ph.friction_angle * pi / 180)};
-        ctx_.phases.push_back(pc);
+        ctx_.phases.push_back({ph.rho0, ph.c0, 1 / eos.B(), 1 / ph.gamma, ph.nu});
+        PhaseRheology rh;
+        rh.non_newtonian = ph.non_newtonian();
+        rh.hbp = {ph.mu0, ph.n, ph.m, ph.eta_max};
+        const real phi = ph.friction_angle * pi / 180;
+        rh.yield = {std::sin(phi), ph.cohesion * std::cos(phi)};
+        rh.yield_from_overburden = ph.yield_pressure == YieldPressure::overburden;
+        overburden_ = overburden_ || (rh.non_newtonian && rh.yield_from_overburden);
+        ctx_.rheology.push_back(rh);
         eos_B_.push_back(eos.B());
         eos_rho0_.push_back(ph.rho0);
         nu_max_ = std::max(nu_max_, ph.nu);

@@ -39,6 +39,7 @@ struct RateContext {
     const CellGrid* grid = nullptr;
     const SceneSpec* scene = nullptr;
     std::vector<PhaseConstants> phases;
+    std::vector<PhaseRheology> rheology;
     real h = 0, eta2 = 0, support = 0;
     real wall_spacing = 0;
     real inv_2g_hswl = 0;

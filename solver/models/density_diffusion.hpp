@@ -20,8 +20,14 @@
 namespace sedisph {
 
 /// Constants of one phase that pair models need.
+/// Kept small: the pair loop reads it for every neighbour (the rheology parameters,
+/// needed once per particle, live apart in PhaseRheology).
 struct PhaseConstants {
     real rho0, c0, inv_B, inv_gamma, nu;
+};
+
+/// Rheology of one phase, read once per particle in the velocity-gradient pass.
+struct PhaseRheology {
     bool non_newtonian = false;
     HerschelBulkleyPapanastasiou hbp{};
     MohrCoulombYield yield{};
