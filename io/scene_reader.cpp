@@ -593,9 +593,8 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
             ph.fail("nu", "kinematic viscosity must be >= 0");
         p.gamma = ph.in_range("gamma", 1.0, 10.0, 7.0);
         p.rheology = ph.choice("rheology", rheology_names, RheologyKind::newtonian);
-        static const char* hbp_keys[] = {"mu0",      "n",       "m",
-                                         "friction_angle", "cohesion", "eta_max",
-                                         "yield_pressure"};
+        static const char* hbp_keys[] = {
+            "mu0", "n", "m", "friction_angle", "cohesion", "eta_max", "yield_pressure"};
         if (p.rheology == RheologyKind::hbp) {
             if (ph.has("nu"))
                 ph.fail("nu", "a \"hbp\" phase takes its viscosity from mu0, n, m and the "
@@ -608,7 +607,8 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
             if (p.cohesion < 0)
                 ph.fail("cohesion", "must be >= 0 [Pa]");
             p.eta_max = ph.positive("eta_max", 1.0e3);
-            p.yield_pressure = ph.choice("yield_pressure", yield_pressure_names, YieldPressure::total);
+            p.yield_pressure =
+                ph.choice("yield_pressure", yield_pressure_names, YieldPressure::total);
             if (p.yield_pressure == YieldPressure::effective)
                 ph.fail("yield_pressure",
                         "\"effective\" needs the pore-water pressure of the two-phase model, "
@@ -626,7 +626,7 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
     if (s.non_newtonian() && s.viscosity != ViscosityKind::laminar &&
         s.viscosity != ViscosityKind::laminar_sps)
         throw SceneError(out.locations.count("physics") ? out.locations["physics"]
-                                                         : SourceLocation{path, 1, 1},
+                                                        : SourceLocation{path, 1, 1},
                          "physics.viscosity",
                          "a phase has rheology = \"hbp\": its viscosity acts through the "
                          "laminar term, so viscosity must be \"laminar\" or \"laminar_sps\"");
@@ -855,12 +855,13 @@ std::string resolved_toml(const SceneSpec& s, const std::string& git_revision) {
     }
     for (const PhaseSpec& p : s.phases) {
         o << "\n[[phase]]\nname = " << quoted(p.name) << "\nrho0 = " << num(p.rho0)
-          << "\nc0 = " << num(p.c0) << "\ngamma = " << num(p.gamma) << "\nrheology = "
-          << quoted(std::string(name_of(rheology_names, p.rheology))) << "\n";
+          << "\nc0 = " << num(p.c0) << "\ngamma = " << num(p.gamma)
+          << "\nrheology = " << quoted(std::string(name_of(rheology_names, p.rheology))) << "\n";
         if (p.non_newtonian())
             o << "mu0 = " << num(p.mu0) << "\nn = " << num(p.n) << "\nm = " << num(p.m)
-              << "\nfriction_angle = " << num(p.friction_angle) << "\ncohesion = "
-              << num(p.cohesion) << "\neta_max = " << num(p.eta_max) << "\nyield_pressure = "
+              << "\nfriction_angle = " << num(p.friction_angle)
+              << "\ncohesion = " << num(p.cohesion) << "\neta_max = " << num(p.eta_max)
+              << "\nyield_pressure = "
               << quoted(std::string(name_of(yield_pressure_names, p.yield_pressure))) << "\n";
         else
             o << "nu = " << num(p.nu) << "\n";

@@ -67,7 +67,8 @@ TEST_CASE("every bad scene fails with its named key, message and line", "[scene]
     CHECK(count >= 30);
 }
 
-TEST_CASE("command-line overrides (set key=value) apply, and their errors name the argument", "[scene]") {
+TEST_CASE("command-line overrides (set key=value) apply, and their errors name the argument",
+          "[scene]") {
     const std::string good =
         (fs::path(SEDISPH_SOURCE_DIR) / "cases" / "hydrostatic" / "scene.toml").string();
     const io::LoadedScene s = io::read_scene(
