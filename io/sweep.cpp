@@ -171,6 +171,8 @@ std::vector<Metric> read_expect(const fs::path& case_dir) {
                 m.error = *node.value<std::string>();
             else if (ks == "description" && node.is_string())
                 ;
+            else if (ks == "tolerance" && node.is_number())
+                ; // checked by `sedisph-post compare RUN --case`, not by the sweep
             else if (ks == "curve" && node.is_array()) {
                 for (const auto& a : *node.as_array()) {
                     if (!a.is_string())
@@ -180,7 +182,7 @@ std::vector<Metric> read_expect(const fs::path& case_dir) {
             } else
                 throw std::runtime_error(where + "." + ks +
                                          ": unknown key or wrong type (known: name, description, "
-                                         "curve, x_column, y_column, reference, error)");
+                                         "curve, x_column, y_column, reference, error, tolerance)");
         }
         if (m.name.empty() || m.curve.empty() || m.reference.empty())
             throw std::runtime_error(where + ": name, curve and reference are required");

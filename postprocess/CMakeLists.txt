@@ -11,7 +11,7 @@ target_link_libraries(sedisph_post PUBLIC sedisph_atomic_file VTK::CommonCore VT
 target_compile_options(sedisph_post PRIVATE ${SEDISPH_WARNINGS})
 
 add_executable(sedisph-post sedisph_post_main.cpp)
-target_link_libraries(sedisph-post PRIVATE sedisph_post CLI11::CLI11)
+target_link_libraries(sedisph-post PRIVATE sedisph_post CLI11::CLI11 tomlplusplus::tomlplusplus)
 target_compile_options(sedisph-post PRIVATE ${SEDISPH_WARNINGS})
 target_compile_definitions(sedisph-post
                            PRIVATE SEDISPH_POST_FIGURES_PY="${CMAKE_CURRENT_SOURCE_DIR}/figures.py")

@@ -7,6 +7,7 @@
 #include "run_reader.hpp"
 
 #include <CLI/CLI.hpp>
+#include <toml++/toml.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -100,6 +101,121 @@ fs::path figures_script() {
     return SEDISPH_POST_FIGURES_PY;
 }
 
+/// Run this program again with args (for the curve steps of compare --case); returns its
+/// exit code.
+int run_self(std::vector<std::string> args) {
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    if (ec)
+        throw PostError("cannot find the sedisph-post executable: " + ec.message());
+    args.insert(args.begin(), self.string());
+    std::vector<char*> argv;
+    for (auto& a : args)
+        argv.push_back(a.data());
+    argv.push_back(nullptr);
+    std::cout.flush();
+    const pid_t pid = fork();
+    if (pid < 0)
+        throw PostError("cannot start " + self.string());
+    if (pid == 0) {
+        execv(self.c_str(), argv.data());
+        _exit(127);
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 2;
+}
+
+/// compare RUN --case CASE: every [[metric]] of CASE/expect.toml (curve subcommand, columns,
+/// reference file of the case, headline metric, optional tolerance); writes the metrics of
+/// all of them as one JSON object (default RUN/metrics.json). Exit 1 if a tolerance fails.
+int compare_case(const fs::path& run, const fs::path& case_dir, fs::path json_out, bool quiet) {
+    const fs::path expect = case_dir / "expect.toml";
+    toml::table doc;
+    try {
+        doc = toml::parse_file(expect.string());
+    } catch (const toml::parse_error& e) {
+        throw PostError(expect.string() + ":" + std::to_string(e.source().begin.line) + ": " +
+                        std::string(e.description()));
+    } catch (const std::exception& e) {
+        throw PostError(expect.string() + ": " + e.what());
+    }
+    const toml::array* metrics = doc["metric"].as_array();
+    if (!metrics || metrics->empty())
+        throw PostError(expect.string() + ": no [[metric]] table");
+    if (json_out.empty())
+        json_out = run / "metrics.json";
+    fs::create_directories(run / "metrics");
+    std::ostringstream j;
+    j << "{\n  \"run\": \"" << run.string() << "\",\n  \"case\": \"" << case_dir.string()
+      << "\",\n  \"metrics\": {";
+    bool all_pass = true, first = true;
+    for (const toml::node& node : *metrics) {
+        const toml::table* m = node.as_table();
+        auto str = [&](const char* key, bool required) -> std::string {
+            const auto v = m ? (*m)[key].value<std::string>() : std::nullopt;
+            if (!v && required)
+                throw PostError(expect.string() + ":" + std::to_string(node.source().begin.line) +
+                                ": [[metric]] needs " + key + " (a string)");
+            return v.value_or("");
+        };
+        const std::string name = str("name", true), ref_name = str("reference", true);
+        const std::string xcol = str("x_column", true), ycol = str("y_column", true);
+        const std::string error = m->contains("error") ? str("error", true) : "rmse";
+        const double tolerance = (*m)["tolerance"].value<double>().value_or(NAN);
+        const toml::array* curve = (*m)["curve"].as_array();
+        if (!curve || curve->empty())
+            throw PostError(expect.string() + ": [[metric]] " + name +
+                            " needs curve = [\"subcommand\", ...]");
+        std::vector<std::string> args{"-q"};
+        for (const toml::node& a : *curve) {
+            std::string v = a.value<std::string>().value_or("");
+            if (v == "{run}")
+                v = run.string();
+            args.push_back(v);
+        }
+        const fs::path curve_csv = run / "metrics" / (name + ".csv");
+        args.insert(args.end(), {"-o", curve_csv.string()});
+        if (run_self(args) != 0)
+            throw PostError(expect.string() + ": the curve of metric " + name + " failed");
+        const Table rc = read_csv(curve_csv);
+        const fs::path ref_path = case_dir / ref_name;
+        const Table ref = read_csv(ref_path);
+        const int cx = rc.column(xcol), cy = rc.column(ycol);
+        if (cx < 0 || cy < 0)
+            throw PostError(curve_csv.string() + ": no column " + (cx < 0 ? xcol : ycol));
+        const Metrics r =
+            compare_curves(rc.values(static_cast<std::size_t>(cx)),
+                           rc.values(static_cast<std::size_t>(cy)), ref.values(0), ref.values(1));
+        if (r.n == 0)
+            throw PostError(ref_path.string() + ": no reference point inside the run's range");
+        const double value = error == "max_abs"    ? r.max_abs
+                             : error == "mean_rel" ? r.mean_rel
+                             : error == "max_rel"  ? r.max_rel
+                                                   : r.rmse;
+        const bool pass = std::isnan(tolerance) || value <= tolerance;
+        all_pass = all_pass && pass;
+        if (!quiet)
+            std::cout << "compare --case: " << name << ": " << error << " " << fmt(value)
+                      << (std::isnan(tolerance)
+                              ? ""
+                              : (pass ? " <= " : " > ") + std::string("tolerance ") +
+                                    fmt(tolerance) + (pass ? " PASS" : " FAIL"))
+                      << " (" << r.n << " points)\n";
+        j << (first ? "" : ",") << "\n    \"" << name << "\": {\"n\": " << r.n
+          << ", \"rmse\": " << json_number(r.rmse) << ", \"max_abs\": " << json_number(r.max_abs)
+          << ", \"mean_rel\": " << json_number(r.mean_rel)
+          << ", \"max_rel\": " << json_number(r.max_rel) << ", \"error\": \"" << error
+          << "\", \"value\": " << json_number(value)
+          << ", \"tolerance\": " << json_number(tolerance)
+          << ", \"pass\": " << (pass ? "true" : "false") << "}";
+        first = false;
+    }
+    j << "\n  },\n  \"pass\": " << (all_pass ? "true" : "false") << "\n}\n";
+    write_text_atomically(json_out, j.str());
+    return all_pass ? 0 : 1;
+}
+
 int run_python(const std::string& python, std::vector<std::string> args) {
     const fs::path script = figures_script();
     if (!fs::exists(script))
@@ -179,8 +295,8 @@ int main(int argc, char** argv) {
         "compare", "Error metrics of a run curve against reference points (exit 1 if above "
                    "--tolerance)");
     compare->add_option("RUN", run_dir, "Run folder (with --quantity)");
-    compare->add_option("--reference", reference, "Reference CSV ('#' comments, header line)")
-        ->required();
+    compare->add_option("--reference", reference,
+                        "Reference CSV ('#' comments, header line); required without --case");
     compare->add_option("--quantity", quantity, "Compute the run curve: front or height")
         ->check(CLI::IsMember({"front", "height"}));
     compare->add_option("--curve", curve, "Or read the run curve from a CSV (e.g. from front)");
@@ -194,6 +310,10 @@ int main(int argc, char** argv) {
         ->capture_default_str()
         ->check(CLI::IsMember({"rmse", "max_abs", "mean_rel", "max_rel"}));
     compare->add_option("--json", json, "Also write the metrics as JSON");
+    std::string case_dir;
+    compare->add_option("--case", case_dir,
+                        "Run every comparison of CASE/expect.toml on RUN; writes RUN/metrics.json "
+                        "(or --json), exit 1 if a tolerance there fails");
     ScalingArgs compare_scaling;
     compare_scaling.add(compare);
     compare->footer(
@@ -201,8 +321,16 @@ int main(int argc, char** argv) {
         "--reference cases/dambreak_martin_moyce/"
         "damBreak_MartinMoyce1952_Table2_front_n2eq2_a2.25in.csv --json front_error.json");
     compare->callback([&] {
+        if (!case_dir.empty()) {
+            if (run_dir.empty())
+                throw PostError("compare --case needs the RUN folder");
+            exit_code = compare_case(run_dir, case_dir, json, quiet);
+            return;
+        }
         if (curve.empty() == quantity.empty())
             throw PostError("compare: give either RUN --quantity front|height or --curve FILE");
+        if (reference.empty())
+            throw PostError("compare: --reference FILE is required (or --case CASE)");
         const Table ref = read_csv(reference);
         auto col = [](const Table& t, const std::string& name, const fs::path& file) {
             const int c = t.column(name);

@@ -5,6 +5,8 @@ add_executable(sedisph_tests test_main.cpp test_kernels.cpp test_cell_grid.cpp
                test_eos_integrator.cpp test_operators.cpp test_scene_reader.cpp
                test_checkpoint.cpp test_fuzz_regressions.cpp test_rheology.cpp)
 target_link_libraries(sedisph_tests PRIVATE sedisph_io Catch2::Catch2)
+# The post reader's fuzz regressions (test_fuzz_regressions.cpp).
+target_link_libraries(sedisph_tests PRIVATE sedisph_post)
 target_compile_definitions(sedisph_tests PRIVATE SEDISPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 catch_discover_tests(sedisph_tests TEST_PREFIX "unit: ")
 
@@ -62,3 +64,8 @@ foreach(_row dx_a8 cfl_0.05 cfl_0.5 cfl_1.0 c0_5x c0_40x still_tank_10k leaves_d
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stability/stability.sh $<TARGET_FILE:sedisph>
                    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/stability ${_row})
 endforeach()
+
+# sedisph-post compare RUN --case CASE: the comparisons of cases/NAME/expect.toml.
+add_test(NAME "cli: compare --case runs a case's expect.toml comparisons"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_case.sh $<TARGET_FILE:sedisph>
+                 $<TARGET_FILE:sedisph-post> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_case)
