@@ -69,3 +69,15 @@ endforeach()
 add_test(NAME "cli: compare --case runs a case's expect.toml comparisons"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_case.sh $<TARGET_FILE:sedisph>
                  $<TARGET_FILE:sedisph-post> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_case)
+
+# A real coarse dam break through every sedisph-post subcommand (and ParaView's client on
+# the view.py that `paraview` writes, where pvpython is available).
+if(SEDISPH_PVPYTHON)
+  set(_pvsite ${_pvbin}/../lib/python3/dist-packages)
+else()
+  set(_pvsite "")
+endif()
+add_test(NAME "cli: a real dam break through every sedisph-post subcommand"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/post_all.sh $<TARGET_FILE:sedisph>
+                 $<TARGET_FILE:sedisph-post> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_post
+                 "${_pvsite}")
