@@ -25,5 +25,10 @@ run fine --set time.end=0.5
 for r in "$OUT"/*/; do
     $BIN/sedisph-post -q front "$r" --phase beads -o "$r/front.csv"
 done
+# Free-surface profiles of the coarse run at several times (the paper compares profiles).
+$BIN/sedisph-post -q surface "$OUT/coarse" --phase beads --times 0,0.1,0.15,0.2,0.3,0.5 \
+    -o "$OUT/coarse/surface.csv"
+$BIN/sedisph-post -q figure surface --curve "$OUT/coarse/surface.csv" \
+    -o docs/figures/granular_profiles.png
 /usr/bin/python3 scripts/granular_results.py "$OUT" > cases/granular_collapse_lajeunesse/results.md
 echo "wrote cases/granular_collapse_lajeunesse/results.md and docs/figures/granular_static_core.png"
