@@ -13,6 +13,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <new>
 #include <regex>
 #include <sstream>
 
@@ -138,7 +139,13 @@ Frame read_frame(const fs::path& file) {
     reader->AddObserver(vtkCommand::ErrorEvent, cb);
     reader->AddObserver(vtkCommand::WarningEvent, cb);
     reader->SetFileName(file.c_str());
-    reader->Update();
+    try {
+        reader->Update();
+    } catch (const std::bad_alloc&) {
+        // A corrupt block header can ask VTK for an impossible buffer (found by fuzzing).
+        throw PostError(where + "cannot read the frame (corrupt: a data block claims more "
+                                "memory than there is)");
+    }
     if (!msgs.text.empty())
         throw PostError(where + "cannot read the frame (truncated or corrupt?): " + msgs.text);
     vtkUnstructuredGrid* g = reader->GetOutput();

@@ -55,7 +55,9 @@ for t in scene post_reader; do
     [[ $t == post_reader ]] && max_len=32768
     echo "fuzz.sh: fuzz_$t for $seconds s"
     set +e
-    "$out/fuzz_$t" "$corpus" -max_total_time="$seconds" -max_len=$max_len -timeout=20 \
+    # allocator_may_return_null: an absurd allocation throws std::bad_alloc, which the
+    # readers must turn into their own error, instead of ASan stopping at it.
+    ASAN_OPTIONS=allocator_may_return_null=1 "$out/fuzz_$t" "$corpus" -max_total_time="$seconds" -max_len=$max_len -timeout=20 \
         -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$out/artifacts/${t}_" \
         2>&1 | tee "$out/fuzz_$t.log" | grep -E "^#[0-9]+.*(pulse|DONE)|ERROR|stat::|SUMMARY" 
     rc=${PIPESTATUS[0]}

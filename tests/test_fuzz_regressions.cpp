@@ -1,10 +1,13 @@
 // Inputs that scripts/fuzz.sh found to crash a reader (or hit undefined behaviour), kept
 // under tests/fuzz_regressions/: each must now be read, or rejected with a located error.
 #include "io/scene_reader.hpp"
+#include "postprocess/run_reader.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 using namespace sedisph;
 namespace fs = std::filesystem;
@@ -58,4 +61,34 @@ TEST_CASE("fuzz regressions: non-ASCII outside strings is a located syntax error
     const fs::path good = fs::path(SEDISPH_SOURCE_DIR) / "cases" / "hydrostatic" / "scene.toml";
     const io::LoadedScene s = io::read_scene(good.string(), {"scene.name=\xc6\xa2t\xc3\xa9"});
     CHECK(s.spec.name == "\xc6\xa2t\xc3\xa9");
+}
+
+TEST_CASE("fuzz regressions: every post-reader input is read or rejected with a PostError",
+          "[fuzz]") {
+    // Each file is the fuzzer's input: a mode byte (even: a .vtu frame, odd: a run.pvd)
+    // and the file's bytes (fuzz/fuzz_post_reader.cpp).
+    const fs::path in = fs::path(SEDISPH_SOURCE_DIR) / "tests" / "fuzz_regressions" / "post";
+    const fs::path work = fs::temp_directory_path() / "sedisph_fuzz_regressions_post";
+    fs::create_directories(work / "frames");
+    std::size_t n = 0;
+    for (const auto& e : fs::directory_iterator(in)) {
+        INFO(e.path().string());
+        std::ifstream f(e.path(), std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(f)), {});
+        REQUIRE(!bytes.empty());
+        const bool pvd = static_cast<unsigned char>(bytes[0]) & 1;
+        const fs::path file = pvd ? work / "run.pvd" : work / "frames" / "particles_000000.vtu";
+        std::ofstream(file, std::ios::binary) << bytes.substr(1);
+        ++n;
+        try {
+            if (pvd)
+                post::open_run(work);
+            else
+                post::read_frame(file);
+        } catch (const post::PostError& err) {
+            CHECK(std::string(err.what()).find(file.filename().string()) != std::string::npos);
+        }
+    }
+    fs::remove_all(work);
+    CHECK(n >= 1);
 }
