@@ -576,8 +576,10 @@ if walls is not None:
     dw.ColorArrayName = ['POINTS', '']
     dw.AmbientColor = dw.DiffuseColor = [0.55, 0.55, 0.55]
 
+fluid_displays = []
 for k, (name, src) in enumerate(parts):
     d = points(src, 4)
+    fluid_displays.append(d)
     if has_velocity:
         ColorBy(d, ('POINTS', 'velocity', 'Magnitude'))
         if len(parts) > 1:
@@ -591,7 +593,9 @@ for k, (name, src) in enumerate(parts):
         bar.ComponentTitle = ''
         bar.TitleColor = bar.LabelColor = [0, 0, 0]
         bar.WindowLocation = 'Any Location'
-        bar.Position = [0.89, 0.05 + 0.45 * k]
+        bar.Position = [0.80, 0.05 + 0.45 * k]
+        bar.RangeLabelFormat = '%-#6.2f'
+        bar.TitleFontSize = bar.LabelFontSize = 12
         bar.ScalarBarLength = 0.4
 
 scene = GetAnimationScene()
@@ -604,6 +608,10 @@ else:
         scene.AnimationTime = times[-1]
     except (TypeError, IndexError):
         pass
+# The colour range of the displayed time, not of the first frame (all at rest).
+if has_velocity:
+    for d in fluid_displays:
+        d.RescaleTransferFunctionToDataRange(False, True)
 ResetCamera(view)
 Render(view)
 if '--screenshot' in args:
