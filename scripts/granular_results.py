@@ -94,3 +94,30 @@ fig.tight_layout()
 fig.savefig("docs/figures/granular_static_core.png", dpi=120)
 print(f"\n![static core](../../docs/figures/granular_static_core.png)\n\n"
       f"{static.sum()} of {m.sum()} bead particles ({best} run) never exceed 1 cm/s.")
+
+# Velocity maps (u, v, |V|) at 0.1 s and 0.2 s from `sedisph-post field` (the paper shows
+# such maps for its cases), where the field CSVs exist.
+fields = [(t, f"{out}/coarse/field_{t}.csv") for t in ("0.1", "0.2")]
+fields = [(t, p) for t, p in fields if os.path.exists(p)]
+if fields:
+    fig, axes = plt.subplots(len(fields), 3, figsize=(11, 1.9 * len(fields)), squeeze=False)
+    for row, (t, path) in enumerate(fields):
+        data = rows(path)
+        x = np.array([float(r["x_m"]) for r in data])
+        y = np.array([float(r["y_m"]) for r in data])
+        frac = np.array([float(r["fraction_beads"]) for r in data])
+        nx, ny = len(np.unique(x)), len(np.unique(y))
+        for col, (key, label) in enumerate([("u_m_s", "u"), ("v_m_s", "v"), ("speed_m_s", "|V|")]):
+            v = np.array([float(r[key]) for r in data])
+            v[frac < 0.5] = np.nan
+            ax = axes[row][col]
+            im = ax.imshow(v.reshape(ny, nx), origin="lower", aspect="equal", cmap="viridis",
+                           extent=[x.min(), x.max(), y.min(), y.max()])
+            ax.set_title(f"{label} [m/s], t = {t} s", fontsize=8)
+            ax.tick_params(labelsize=6)
+            fig.colorbar(im, ax=ax, shrink=0.8).ax.tick_params(labelsize=6)
+    fig.tight_layout()
+    fig.savefig("docs/figures/granular_velocity.png", dpi=110)
+    print("\n![velocity maps](../../docs/figures/granular_velocity.png)\n\n"
+          "u, v and |V| at 0.1 s and 0.2 s (`sedisph-post field --grid 0.001`, coarse run), "
+          "where the bead fraction is above 0.5.")

@@ -30,5 +30,9 @@ $BIN/sedisph-post -q surface "$OUT/coarse" --phase beads --times 0,0.1,0.15,0.2,
     -o "$OUT/coarse/surface.csv"
 $BIN/sedisph-post -q figure surface --curve "$OUT/coarse/surface.csv" \
     -o docs/figures/granular_profiles.png
+for t in 0.1 0.2; do
+    $BIN/sedisph-post -q field "$OUT/coarse" --time $t --grid 0.001 --box 0,0,0.14,0.035 \
+        -o "$OUT/coarse/field_$t.vti"
+done
 /usr/bin/python3 scripts/granular_results.py "$OUT" > cases/granular_collapse_lajeunesse/results.md
 echo "wrote cases/granular_collapse_lajeunesse/results.md and docs/figures/granular_static_core.png"
