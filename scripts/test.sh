@@ -1,8 +1,22 @@
 #!/usr/bin/env bash
-# Build and run the whole SediSPH test suite (unit, regression, CLI, ParaView client).
+# Build and run the whole SediSPH test suite (unit, regression, CLI, ParaView client),
+# then the unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer, and the
+# formatting check (docs/reliability.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build
 ctest --test-dir build --output-on-failure -j2
+
+# Sanitizers: the unit tests only (the regressions and CLI runs would take too long).
+cmake -S . -B build-asan -G Ninja -DSEDISPH_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+cmake --build build-asan --target sedisph_tests
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    ./build-asan/bin/sedisph_tests
+
+# Formatting: every C++ file of the tree (not the build folders) as .clang-format says.
+find . \( -path './build*' -o -path './.git' \) -prune -o \
+    \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' \) -print0 |
+    sort -z | xargs -0 clang-format --dry-run --Werror
+echo "test.sh: all tests, sanitizer unit tests and formatting passed"
