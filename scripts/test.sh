@@ -10,10 +10,12 @@ cmake --build build
 ctest --test-dir build --output-on-failure -j2
 
 # Sanitizers: the unit tests only (the regressions and CLI runs would take too long).
-cmake -S . -B build-asan -G Ninja -DSEDISPH_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+# Debug (-O0): the sanitizer build is the slowest part of CI, and -O0 compiles the rates
+# loop variants several times faster than -O2; the unit tests stay fast either way.
+cmake -S . -B build-asan -G Ninja -DSEDISPH_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug
 cmake --build build-asan --target sedisph_tests
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ./build-asan/bin/sedisph_tests
+    ./build-asan/bin/sedisph_tests "~[huge-alloc]"
 
 # Formatting: every C++ file of the tree (not the build folders) as .clang-format says.
 find . \( -path './build*' -o -path './.git' \) -prune -o \

@@ -63,8 +63,12 @@ TEST_CASE("fuzz regressions: non-ASCII outside strings is a located syntax error
     CHECK(s.spec.name == "\xc6\xa2t\xc3\xa9");
 }
 
+// Tagged [huge-alloc]: one input makes VTK ask for a 6e18-byte buffer, which the
+// ordinary allocator answers with std::bad_alloc (turned into a PostError) but
+// AddressSanitizer's allocator aborts on; scripts/test.sh leaves this case out of the
+// sanitizer run, the Release run keeps it.
 TEST_CASE("fuzz regressions: every post-reader input is read or rejected with a PostError",
-          "[fuzz]") {
+          "[fuzz][huge-alloc]") {
     // Each file is the fuzzer's input: a mode byte (even: a .vtu frame, odd: a run.pvd)
     // and the file's bytes (fuzz/fuzz_post_reader.cpp).
     const fs::path in = fs::path(SEDISPH_SOURCE_DIR) / "tests" / "fuzz_regressions" / "post";
