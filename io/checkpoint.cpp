@@ -244,4 +244,19 @@ Checkpoint read_checkpoint(const fs::path& file) {
     return decode_checkpoint(bytes, file.string());
 }
 
+Checkpoint capture_checkpoint(const Simulation& sim, std::string git_revision,
+                              std::uint64_t scene_fingerprint, std::string status) {
+    Checkpoint c;
+    c.git_revision = std::move(git_revision);
+    c.scene_fingerprint = scene_fingerprint;
+    c.status = std::move(status);
+    c.time = sim.time();
+    c.steps = sim.steps();
+    c.removed = sim.removed();
+    c.last_dt = sim.last_dt();
+    c.last_limit = static_cast<std::uint32_t>(sim.last_limit());
+    c.particles = sim.particles();
+    return c;
+}
+
 } // namespace sedisph::io

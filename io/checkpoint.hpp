@@ -13,6 +13,7 @@
 #pragma once
 
 #include "solver/particles.hpp"
+#include "solver/simulation.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -55,6 +56,11 @@ struct Checkpoint {
     Particles particles;
     RunSchedule schedule;
 };
+
+/// The simulation's part of a checkpoint: clock, last step and every particle array (the
+/// caller adds the run schedule).
+Checkpoint capture_checkpoint(const Simulation& sim, std::string git_revision,
+                              std::uint64_t scene_fingerprint, std::string status);
 
 /// FNV-1a 64 of a byte string.
 std::uint64_t fnv1a64(const void* data, std::size_t n, std::uint64_t h = 14695981039346656037ull);

@@ -205,16 +205,7 @@ int run_loop(Simulation& sim, const fs::path& dir, bool quiet, int threads, RunS
     };
 
     auto make_checkpoint = [&](const char* status) {
-        Checkpoint c;
-        c.git_revision = git_revision();
-        c.scene_fingerprint = fingerprint;
-        c.status = status;
-        c.time = sim.time();
-        c.steps = sim.steps();
-        c.removed = sim.removed();
-        c.last_dt = sim.last_dt();
-        c.last_limit = static_cast<std::uint32_t>(sim.last_limit());
-        c.particles = sim.particles();
+        Checkpoint c = capture_checkpoint(sim, git_revision(), fingerprint, status);
         c.schedule = s;
         c.schedule.wall_seconds = wall();
         return c;

@@ -36,16 +36,7 @@ SceneSpec escape_scene() {
 }
 
 io::Checkpoint checkpoint_of(const Simulation& sim) {
-    io::Checkpoint c;
-    c.git_revision = "test";
-    c.scene_fingerprint = 42;
-    c.status = "running";
-    c.time = sim.time();
-    c.steps = sim.steps();
-    c.removed = sim.removed();
-    c.last_dt = sim.last_dt();
-    c.last_limit = static_cast<std::uint32_t>(sim.last_limit());
-    c.particles = sim.particles();
+    io::Checkpoint c = io::capture_checkpoint(sim, "test", 42, "running");
     c.schedule.next_frame = 7;
     c.schedule.next_log = 9;
     c.schedule.checkpoint_every = 0.125;
