@@ -243,8 +243,7 @@ class Section {
 };
 
 /// Arrays of tables ([[phase]], [[fluid]], ...): each element as a Section.
-std::vector<Section> table_array(Section& root, std::string_view k, const std::string* file,
-                                 toml::table& doc) {
+std::vector<Section> table_array(Section& root, std::string_view k, const std::string* file) {
     std::vector<Section> out;
     const toml::node* n = root.node(k);
     if (!n)
@@ -261,7 +260,6 @@ std::vector<Section> table_array(Section& root, std::string_view k, const std::s
                              "expected a table, got " + type_name(e));
         out.emplace_back(e.as_table(), std::string(k) + "[" + std::to_string(i) + "]", file);
     }
-    (void)doc;
     return out;
 }
 
@@ -566,7 +564,7 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
         b.finish();
     }
     // [[phase]]
-    for (Section& ph : table_array(root, "phase", file, doc)) {
+    for (Section& ph : table_array(root, "phase", file)) {
         PhaseSpec p;
         p.name = ph.string("name");
         for (const PhaseSpec& q : s.phases)
@@ -644,7 +642,7 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
         sec.fail("phase", "phase \"" + name + "\" is not defined; defined phases: " + names);
     };
     // [[motion]]
-    for (Section& mo : table_array(root, "motion", file, doc)) {
+    for (Section& mo : table_array(root, "motion", file)) {
         MotionSpec m;
         m.name = mo.string("name");
         for (const MotionSpec& q : s.motions)
@@ -671,7 +669,7 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
         s.motions.push_back(m);
     }
     // [[fluid]]
-    for (Section& fl : table_array(root, "fluid", file, doc)) {
+    for (Section& fl : table_array(root, "fluid", file)) {
         FluidRegion r;
         r.label = fl.path();
         r.phase = fl.string("phase");
@@ -701,7 +699,7 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
     if (s.fluids.empty())
         root.fail("fluid", "no [[fluid]] region defined: a scene needs at least one");
     // [[wall]]
-    for (Section& wa : table_array(root, "wall", file, doc)) {
+    for (Section& wa : table_array(root, "wall", file)) {
         WallSpec w;
         w.label = wa.path();
         w.points = wa.points("points", 2);

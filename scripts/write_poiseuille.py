@@ -102,8 +102,6 @@ for a, title in zip(ax, ["Newtonian", "Bingham (m = 100 s, eta_max = 100 Pa s)"]
     a.legend(fontsize=7)
 fig.tight_layout()
 fig.savefig("docs/figures/poiseuille_profiles.png", dpi=110)
-order = [np.log(r[1] / rows[-1][1]) / np.log(2 ** (len(rows) - 1 - i)) if i < len(rows) - 1
-         else float("nan") for i, r in enumerate(rows)]
 print()
 print(f"Observed order of convergence (H/10 to H/40): Newtonian "
       f"{np.log(rows[0][1] / rows[2][1]) / np.log(4):.2f}, Bingham against its regularised law "

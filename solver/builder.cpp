@@ -181,8 +181,12 @@ BuiltScene build_particles(const SceneSpec& scene) {
                     r.x -= period;
                 if (r.x < scene.domain_min.x)
                     r.x += period;
+                // Only particles on the period's edge can coincide with another, so only
+                // they are compared (the walls of a long channel would otherwise cost
+                // O(N_wall^2) here).
                 bool duplicate = false;
-                for (std::size_t k = out.fluid_count; k < P.size() && !duplicate; ++k)
+                const bool on_edge = r.x < scene.domain_min.x + 1e-6 * dx;
+                for (std::size_t k = out.fluid_count; on_edge && k < P.size() && !duplicate; ++k)
                     duplicate =
                         std::abs(P.x[k] - r.x) < 1e-6 * dx && std::abs(P.y[k] - r.y) < 1e-6 * dx;
                 if (duplicate)
