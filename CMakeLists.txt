@@ -22,6 +22,7 @@ option(SEDISPH_BUILD_TESTS "Build the Catch2 unit tests and ctest regressions" O
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 if(SEDISPH_NATIVE)
   add_compile_options(-march=native)
+  add_compile_definitions(SEDISPH_NATIVE) # one instruction set: no runtime clones
 endif()
 if(SEDISPH_SINGLE_PRECISION)
   add_compile_definitions(SEDISPH_SINGLE_PRECISION)

@@ -2,6 +2,7 @@
 
 #include "atomic_file.hpp"
 #include "checkpoint.hpp"
+#include "solver/parallel.hpp"
 #include "solver/simulation.hpp"
 #include "vtu_writer.hpp"
 
@@ -409,7 +410,9 @@ int run_loop(Simulation& sim, const fs::path& dir, bool quiet, int threads, RunS
        << ",\n  \"wall_seconds\": " << num(wall_s)
        << ",\n  \"output_seconds\": " << num(s.output_seconds)
        << ",\n  \"output_fraction\": " << num(s.output_seconds / std::max(wall_s, 1e-12))
-       << ",\n  \"threads\": " << threads << ",\n  \"particle_steps_per_second\": " << num(psps)
+       << ",\n  \"threads\": " << threads
+       << ",\n  \"instruction_set\": " << json_string(loop_instruction_set())
+       << ",\n  \"particle_steps_per_second\": " << num(psps)
        << ",\n  \"force_evaluations_per_step\": " << Simulation::force_evaluations_per_step
        << ",\n  \"mean_neighbours\": " << num(sim.mean_neighbours())
        << ",\n  \"pair_evaluations_per_second\": "

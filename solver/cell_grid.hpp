@@ -116,8 +116,8 @@ class CellGrid {
     /// (dx, dy) = r_i - r_j (the nearest periodic image with periodic_x). The order is
     /// fixed: rows bottom to top, then sorted order.
     template <class F>
-    void for_each_neighbor(std::size_t i, std::span<const real> x, std::span<const real> y,
-                           real radius, F&& f) const {
+    SEDISPH_INLINE void for_each_neighbor(std::size_t i, std::span<const real> x,
+                                          std::span<const real> y, real radius, F&& f) const {
         const std::size_t c = cell_[i];
         if (c >= cell_count())
             return;

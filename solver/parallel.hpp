@@ -7,6 +7,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
+#include "types.hpp"
+
 #include <cstddef>
 
 namespace sedisph {
@@ -22,6 +24,37 @@ template <class F> void parallel_for_each(std::size_t n, F&& f) {
                           for (std::size_t i = r.begin(); i != r.end(); ++i)
                               f(i);
                       });
+}
+
+/// f(i) for i in [b, e), compiled once per instruction set (SEDISPH_ISA_CLONES).
+template <class F> SEDISPH_ISA_CLONES void for_each_in_range(std::size_t b, std::size_t e, F& f) {
+    for (std::size_t i = b; i != e; ++i)
+        f(i);
+}
+
+/// parallel_for_each for the neighbour loops: the same partition, with the loop body
+/// (which must be always_inline) compiled for each instruction set.
+template <class F> void parallel_for_each_hot(std::size_t n, F&& f) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, parallel_grain),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                          for_each_in_range(r.begin(), r.end(), f);
+                      });
+}
+
+/// The instruction set the neighbour loops run with on this CPU (summary.json).
+inline const char* loop_instruction_set() {
+#if defined(SEDISPH_HAVE_ISA_CLONES)
+    // The same tests, in the same order, as the clones' resolver.
+    if (__builtin_cpu_supports("x86-64-v4"))
+        return "x86-64-v4";
+    if (__builtin_cpu_supports("x86-64-v3"))
+        return "x86-64-v3";
+    return "x86-64";
+#elif defined(SEDISPH_NATIVE)
+    return "native (-march=native)";
+#else
+    return "default";
+#endif
 }
 
 /// Deterministic reduction: combine(init, map(i)) over [0, n). `combine` must be

@@ -82,7 +82,7 @@ struct RatesLoop {
             // Pass 1: the SPH velocity gradient of each fluid particle,
             //   du_a/dx_b = sum_j (m_j/rho_j) (u_j - u_i)_a F r_ij,b,
             // then its SPS stress and/or its effective viscosity (models/rheology.hpp).
-            parallel_for_each(n, [&](std::size_t i) {
+            parallel_for_each_hot(n, [&](std::size_t i) SEDISPH_LAMBDA_INLINE {
                 if constexpr (Sps)
                     out.txx[i] = out.txy[i] = out.tyy[i] = 0;
                 if (P.kind[i] != Kind::fluid) {
@@ -95,43 +95,44 @@ struct RatesLoop {
                 real dudx = 0, dudy = 0, dvdx = 0, dvdy = 0;
                 real w_solid = 0, w_all = 0; // eq. 18 sums over fluid j != i
                 real pe_sum = 0, pe_w = 0;   // kernel mean of p - p_pore over i's phase
-                grid.for_each_neighbor(i, xs, ys, support,
-                                       [&](std::size_t j, real dx, real dy, real r2) {
-                                           real beta = 1;
-                                           if (P.kind[j] == Kind::wall) {
-                                               if constexpr (Boundary == BoundaryKind::repulsive) {
-                                                   return;
-                                               } else {
-                                                   // The wall velocity the viscous term sees (pair
-                                                   // loop below): none from a free-slip wall, the
-                                                   // no-slip extrapolation otherwise, so that the
-                                                   // strain rate next to a wall is not
-                                                   // underestimated.
-                                                   if (P.free_slip[j])
-                                                       return;
-                                                   beta = no_slip_factor(P, j, dx, dy);
-                                               }
-                                           } else if constexpr (Multi) {
-                                               const real w = kernel.value(std::sqrt(r2));
-                                               if (j != i) {
-                                                   w_all += w;
-                                                   w_solid += ctx.solid[P.phase[j]] ? w : 0;
-                                               }
-                                               if (pore && P.phase[j] == P.phase[i]) {
-                                                   const real vw = w * P.m[j] / s.rho[j];
-                                                   pe_sum += vw * (s.p[j] - out.pore_pressure[j]);
-                                                   pe_w += vw;
-                                               }
-                                           }
-                                           const real F = kernel.grad_factor(std::sqrt(r2));
-                                           const real vol = P.m[j] / s.rho[j];
-                                           const real du = beta * (s.vx[j] - s.vx[i]);
-                                           const real dv = beta * (s.vy[j] - s.vy[i]);
-                                           dudx += vol * du * F * dx;
-                                           dudy += vol * du * F * dy;
-                                           dvdx += vol * dv * F * dx;
-                                           dvdy += vol * dv * F * dy;
-                                       });
+                grid.for_each_neighbor(
+                    i, xs, ys, support,
+                    [&](std::size_t j, real dx, real dy, real r2) SEDISPH_LAMBDA_INLINE {
+                        real beta = 1;
+                        if (P.kind[j] == Kind::wall) {
+                            if constexpr (Boundary == BoundaryKind::repulsive) {
+                                return;
+                            } else {
+                                // The wall velocity the viscous term sees (pair
+                                // loop below): none from a free-slip wall, the
+                                // no-slip extrapolation otherwise, so that the
+                                // strain rate next to a wall is not
+                                // underestimated.
+                                if (P.free_slip[j])
+                                    return;
+                                beta = no_slip_factor(P, j, dx, dy);
+                            }
+                        } else if constexpr (Multi) {
+                            const real w = kernel.value(std::sqrt(r2));
+                            if (j != i) {
+                                w_all += w;
+                                w_solid += ctx.solid[P.phase[j]] ? w : 0;
+                            }
+                            if (pore && P.phase[j] == P.phase[i]) {
+                                const real vw = w * P.m[j] / s.rho[j];
+                                pe_sum += vw * (s.p[j] - out.pore_pressure[j]);
+                                pe_w += vw;
+                            }
+                        }
+                        const real F = kernel.grad_factor(std::sqrt(r2));
+                        const real vol = P.m[j] / s.rho[j];
+                        const real du = beta * (s.vx[j] - s.vx[i]);
+                        const real dv = beta * (s.vy[j] - s.vy[i]);
+                        dudx += vol * du * F * dx;
+                        dudy += vol * du * F * dy;
+                        dvdx += vol * dv * F * dx;
+                        dvdy += vol * dv * F * dy;
+                    });
                 if constexpr (Multi)
                     out.concentration[i] =
                         w_all > 0 ? w_solid / w_all : real(ctx.solid[P.phase[i]]);
@@ -172,7 +173,7 @@ struct RatesLoop {
         const auto sorted = grid.sorted();
         const std::size_t n_inside = grid.inside();
         // Loop in cell order, for locality; each i still writes only its own slot.
-        parallel_for_each(n, [&](std::size_t k) {
+        parallel_for_each_hot(n, [&](std::size_t k) SEDISPH_LAMBDA_INLINE {
             const std::size_t i = sorted[k];
             out.max_mu[i] = 0;
             out.neighbours[i] = 0;
@@ -185,7 +186,8 @@ struct RatesLoop {
             }
             const PhaseConstants& ph_i = ctx.phases[P.phase[i]];
             const real rho_i = s.rho[i], p_i = s.p[i];
-            const real pr_i = p_i / (rho_i * rho_i);
+            const real inv_rho_i = 1 / rho_i;
+            const real pr_i = p_i * inv_rho_i * inv_rho_i;
             const real vx_i = s.vx[i], vy_i = s.vy[i], y_i = s.y[i];
             const real a_coef = 0.01 * ph_i.c0 * ph_i.c0 / h;
             Acc acc;
@@ -202,7 +204,13 @@ struct RatesLoop {
                 q.dvx = vx_i - s.vx[j];
                 q.dvy = vy_i - s.vy[j];
                 const real vr = q.dvx * dx + q.dvy * dy;
-                max_mu = std::max(max_mu, std::abs(h * vr / (r2 + eta2)));
+                // The pair's three reciprocals from one division (Pair::inv_r2e).
+                const real rho_j = s.rho[j], r2e = r2 + eta2, rho_sum = rho_i + rho_j;
+                const real inv = 1 / (r2e * rho_j * rho_sum);
+                q.inv_r2e = inv * rho_j * rho_sum;
+                q.inv_rho_j = inv * r2e * rho_sum;
+                q.inv_rho_sum = inv * r2e * rho_j;
+                max_mu = std::max(max_mu, std::abs(h * vr * q.inv_r2e));
                 if constexpr (Boundary == BoundaryKind::repulsive) {
                     if (wall_j) {
                         wall.apply(q, acc, P.nx[j], P.ny[j], P.eps_z[j], s.vx[j], s.vy[j], ph_i.c0,
@@ -217,26 +225,26 @@ struct RatesLoop {
                 q.F = kernel.grad_factor(std::sqrt(r2));
                 q.m_j = P.m[j];
                 q.rho_i = rho_i;
-                q.rho_j = s.rho[j];
+                q.rho_j = rho_j;
                 const real vdotg = q.F * vr; // v_ij . grad_i W_ij
                 if constexpr (Continuity == ContinuityForm::density)
                     acc.drho += q.m_j * vdotg;
                 else
-                    acc.drho += rho_i * (q.m_j / q.rho_j) * vdotg;
+                    acc.drho += rho_i * (q.m_j * q.inv_rho_j) * vdotg;
                 if (!fluid_i)
                     return;
                 const PhaseConstants& ph_j = ctx.phases[P.phase[j]];
                 real pij;
                 bool cross = false; // a pair of two different phases
                 if constexpr (Multi) {
-                    const real pp = p_i + s.p[j], rr = rho_i * q.rho_j;
-                    pij = volume_pressure ? pp / rr : pr_i + s.p[j] / (q.rho_j * q.rho_j);
+                    const real pp = p_i + s.p[j], inv_rr = inv_rho_i * q.inv_rho_j;
+                    pij = volume_pressure ? pp * inv_rr : pr_i + s.p[j] * q.inv_rho_j * q.inv_rho_j;
                     cross = !wall_j && P.phase[j] != P.phase[i];
                     if (cross) // Grenier's R_ij (eq. 8)
                         pij += ctx.interface_coef[P.phase[i] * ctx.nph + P.phase[j]] *
-                               std::abs(pp) / rr;
+                               std::abs(pp) * inv_rr;
                 } else {
-                    pij = pr_i + s.p[j] / (q.rho_j * q.rho_j);
+                    pij = pr_i + s.p[j] * q.inv_rho_j * q.inv_rho_j;
                 }
                 acc.ax -= q.m_j * pij * q.F * dx;
                 acc.ay -= q.m_j * pij * q.F * dy;
@@ -252,7 +260,7 @@ struct RatesLoop {
                     const real eta_i = out.eta[i], eta_j = wall_j ? eta_i : out.eta[j];
                     const real eta_ij =
                         harmonic ? harmonic_mean(eta_i, eta_j) : 0.5 * (eta_i + eta_j);
-                    q.nu_ij = eta_ij / (0.5 * (rho_i + q.rho_j));
+                    q.nu_ij = 2 * eta_ij * q.inv_rho_sum;
                 } else if constexpr (std::is_same_v<Viscosity, ViscosityMorris1997>) {
                     q.nu_ij = 0.5 * (ph_i.nu + ph_j.nu);
                 }
@@ -310,18 +318,16 @@ struct RatesLoop {
 
     static Viscosity make_viscosity(const RateContext& ctx) {
         if constexpr (std::is_same_v<Viscosity, ArtificialViscosityMonaghan1992>)
-            return {ctx.scene->alpha, ctx.h, ctx.eta2};
-        else if constexpr (std::is_same_v<Viscosity, ViscosityMorris1997>)
-            return {ctx.eta2};
+            return {ctx.scene->alpha, ctx.h};
         else
             return {};
     }
 
     static Diffusion make_diffusion(const RateContext& ctx) {
         if constexpr (std::is_same_v<Diffusion, DensityDiffusionMolteni2009>)
-            return {ctx.scene->delta * ctx.h, ctx.eta2};
+            return {ctx.scene->delta * ctx.h};
         else if constexpr (std::is_same_v<Diffusion, DensityDiffusionFourtakas2019>)
-            return {ctx.scene->delta * ctx.h, ctx.eta2, std::abs(ctx.scene->gravity.y)};
+            return {ctx.scene->delta * ctx.h, std::abs(ctx.scene->gravity.y)};
         else
             return {};
     }

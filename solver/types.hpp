@@ -17,6 +17,23 @@
 #define SEDISPH_INLINE [[gnu::always_inline]] inline
 #define SEDISPH_LAMBDA_INLINE __attribute__((always_inline))
 
+/// Runtime instruction-set dispatch for the neighbour loops: GCC compiles the marked
+/// function once per listed instruction set and the loader picks the best the CPU has
+/// (an ifunc), so the binary stays portable (any x86-64) yet uses FMA and AVX2/AVX-512
+/// where they exist. The loop bodies are always_inline so that they are compiled into
+/// every clone. Results are bitwise identical for any thread count on one machine; two
+/// machines that pick different clones differ in the last bits (FMA rounds once).
+/// Optimised builds only (a Debug or sanitizer build compiles one version). Measured in
+/// docs/performance.md ("Instruction sets").
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__OPTIMIZE__) &&    \
+    !defined(SEDISPH_NATIVE)
+#define SEDISPH_HAVE_ISA_CLONES 1
+#define SEDISPH_ISA_CLONES                                                                         \
+    __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define SEDISPH_ISA_CLONES
+#endif
+
 namespace sedisph {
 
 #ifdef SEDISPH_SINGLE_PRECISION

@@ -43,19 +43,17 @@ struct NoDensityDiffusion {
 struct DensityDiffusionMolteni2009 {
     static constexpr bool active = true;
     real delta_h; // delta * h [m]
-    real eta2;
 
     SEDISPH_INLINE void apply(const Pair& q, Acc& a, const PhaseConstants& ph) const {
         const real psi = 2 * (q.rho_j - q.rho_i);
         // r_ji . grad_i W_ij = -F r^2 (>= 0)
-        a.drho += delta_h * ph.c0 * psi * (-q.F * q.r2) / (q.r2 + eta2) * q.m_j / q.rho_j;
+        a.drho += delta_h * ph.c0 * psi * (-q.F * q.r2) * q.inv_r2e * q.m_j * q.inv_rho_j;
     }
 };
 
 struct DensityDiffusionFourtakas2019 {
     static constexpr bool active = true;
     real delta_h;
-    real eta2;
     real g; // |gravity| [m/s^2], acting along -y
 
     SEDISPH_INLINE void apply(const Pair& q, Acc& a, const PhaseConstants& ph) const {
@@ -63,9 +61,10 @@ struct DensityDiffusionFourtakas2019 {
         // series is exact to round-off there and avoids a pow() per pair.
         const real x = ph.rho0 * g * (q.yi - q.yj) * ph.inv_B;
         const real k = ph.inv_gamma;
-        const real drho_h = ph.rho0 * k * x * (1 + 0.5 * (k - 1) * x * (1 + (k - 2) * x / 3));
+        const real drho_h =
+            ph.rho0 * k * x * (1 + 0.5 * (k - 1) * x * (1 + (k - 2) * x * (1.0 / 3)));
         const real psi = 2 * ((q.rho_j - q.rho_i) - drho_h);
-        a.drho += delta_h * ph.c0 * psi * (-q.F * q.r2) / (q.r2 + eta2) * q.m_j / q.rho_j;
+        a.drho += delta_h * ph.c0 * psi * (-q.F * q.r2) * q.inv_r2e * q.m_j * q.inv_rho_j;
     }
 };
 

@@ -19,6 +19,11 @@ struct Pair {
     real c_i, c_j;     // reference sound speeds of the two phases [m/s]
     real nu_ij;        // pair kinematic viscosity [m^2/s] (laminar term)
     real yi, yj;       // heights (for hydrostatic corrections) [m]
+    // Reciprocals shared by the models: a division costs ~5x a multiplication and the
+    // pair loop is bound by them (docs/performance.md), so each pair divides once.
+    real inv_r2e;     // 1 / (r2 + eta2) [1/m^2]
+    real inv_rho_j;   // 1 / rho_j [m^3/kg]
+    real inv_rho_sum; // 1 / (rho_i + rho_j) [m^3/kg]
 };
 
 /// Per-particle sums the pair models add to.

@@ -23,14 +23,15 @@ struct NoViscosity {
 /// Reference: Monaghan, Annu. Rev. Astron. Astrophys. 30 (1992) 543.
 struct ArtificialViscosityMonaghan1992 {
     static constexpr const char* name = "artificial";
-    real alpha, h, eta2;
+    real alpha, h;
 
     SEDISPH_INLINE void apply(const Pair& q, Acc& a) const {
         const real vr = q.dvx * q.dx + q.dvy * q.dy;
         if (vr >= 0)
             return;
-        const real mu = h * vr / (q.r2 + eta2);
-        const real pi_ij = -alpha * 0.5 * (q.c_i + q.c_j) * mu / (0.5 * (q.rho_i + q.rho_j));
+        const real mu = h * vr * q.inv_r2e;
+        // -alpha cbar mu / rhobar with cbar, rhobar the pair means
+        const real pi_ij = -alpha * (q.c_i + q.c_j) * mu * q.inv_rho_sum;
         const real s = -q.m_j * pi_ij * q.F;
         a.ax += s * q.dx;
         a.ay += s * q.dy;
@@ -46,11 +47,10 @@ struct ArtificialViscosityMonaghan1992 {
 /// Reference: Morris, Fox & Zhu, J. Comput. Phys. 136 (1997) 214.
 struct ViscosityMorris1997 {
     static constexpr const char* name = "laminar";
-    real eta2;
 
     SEDISPH_INLINE void apply(const Pair& q, Acc& a) const {
         // r_ij . grad_i W_ij = F r^2
-        const real s = q.m_j * 4 * q.nu_ij * q.F * q.r2 / ((q.rho_i + q.rho_j) * (q.r2 + eta2));
+        const real s = q.m_j * 4 * q.nu_ij * q.F * q.r2 * q.inv_rho_sum * q.inv_r2e;
         a.ax += s * q.dvx;
         a.ay += s * q.dvy;
     }

@@ -14,7 +14,7 @@ done
 [[ ! -e $work/r1/frames/particles_000004.vtu ]] || { echo "too many frames"; exit 1; }
 [[ $(grep -c "<DataSet" "$work/r1/run.pvd") == 4 ]] || { echo "run.pvd does not list 4 frames"; exit 1; }
 ls "$work/r1" "$work/r1/frames" | grep -q '\.tmp' && { echo "temporary file left behind"; exit 1; }
-for k in particle_steps_per_second force_evaluations_per_step mean_neighbours pair_evaluations_per_second threads active_terms; do
+for k in particle_steps_per_second force_evaluations_per_step mean_neighbours pair_evaluations_per_second threads instruction_set active_terms; do
     grep -q "\"$k\"" "$work/r1/summary.json" || { echo "summary.json lacks $k"; exit 1; }
 done
 grep -q '"threads": 2' "$work/r2/summary.json"
