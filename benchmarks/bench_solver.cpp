@@ -94,14 +94,16 @@ void BM_CellGridBuild(benchmark::State& state) {
     counters(state, P.size(), sim);
 }
 
-/// The neighbour search alone, as the rates loop does it (cells of 2h, 3 x 3 cells as
-/// three row ranges of the sorted list) with a trivial body: what the force loop pays
-/// before any physics. Counters: candidates (distance tests) and neighbours per particle.
+/// The neighbour search alone, as the rates loop does it, with a trivial body: what the
+/// force loop pays before any physics. Arguments: N, and the grid's reach (cells of side
+/// >= 2h / reach searched as (2 reach + 1)^2 cells: 2 is the solver's, 1 the 3 x 3 cells
+/// of side 2h). Counters: candidates (distance tests) and neighbours per particle.
 void BM_NeighbourSearch(benchmark::State& state) {
     Simulation& sim = sim_of(state.range(0));
+    const int reach = static_cast<int>(state.range(1));
     const Particles& P = sim.particles();
     const real support = 2 * sim.scene().h();
-    CellGrid grid(sim.scene().domain_min, sim.scene().domain_max, support);
+    CellGrid grid(sim.scene().domain_min, sim.scene().domain_max, support, reach);
     grid.build(P.x, P.y);
     const std::size_t n = P.size();
     std::vector<std::uint32_t> count(n);
@@ -119,63 +121,13 @@ void BM_NeighbourSearch(benchmark::State& state) {
         nb += c;
     counters(state, n, sim);
     state.counters["neighbours_found"] = nb / static_cast<double>(n);
-    // Candidates: the particles in the 3 x 3 cells of side >= 2h around each particle.
+    // Candidates: the particles in the (2 reach + 1)^2 cells around each particle.
     const double cell = std::max(
         (sim.scene().domain_max.x - sim.scene().domain_min.x) / static_cast<double>(grid.ncx()),
         (sim.scene().domain_max.y - sim.scene().domain_min.y) / static_cast<double>(grid.ncy()));
-    state.counters["candidates_interior"] = 9 * cell * cell / (sim.scene().dx * sim.scene().dx);
-}
-
-/// A prototype of the same search on cells of side h (5 x 5 cells, five row ranges):
-/// 25 h^2 of candidates per particle instead of 36 h^2 (the circle is 4 pi h^2), to
-/// measure what finer cells would save (docs/performance.md). Not used by the solver.
-void BM_NeighbourSearchFineCells(benchmark::State& state) {
-    Simulation& sim = sim_of(state.range(0));
-    const Particles& P = sim.particles();
-    const real h = sim.scene().h(), support = 2 * h;
-    CellGrid grid(sim.scene().domain_min, sim.scene().domain_max, h);
-    grid.build(P.x, P.y);
-    const std::size_t n = P.size(), nc = grid.cell_count();
-    const std::int64_t ncx = grid.ncx(), ncy = grid.ncy();
-    std::vector<std::uint32_t> start(nc + 2, 0);
-    for (std::size_t i = 0; i < n; ++i)
-        ++start[grid.cell_of_particle(i) + 1];
-    for (std::size_t c = 0; c + 1 < start.size(); ++c)
-        start[c + 1] += start[c];
-    const auto sorted = grid.sorted();
-    std::vector<std::uint32_t> count(n);
-    const real r2max = support * support;
-    for (auto _ : state) {
-        parallel_for_each(n, [&](std::size_t i) {
-            const std::size_t c = grid.cell_of_particle(i);
-            std::uint32_t k_found = 0;
-            if (c < nc) {
-                const std::int64_t cy = static_cast<std::int64_t>(c) / ncx;
-                const std::int64_t cx = static_cast<std::int64_t>(c) - cy * ncx;
-                const std::int64_t x0 = std::max<std::int64_t>(cx - 2, 0);
-                const std::int64_t x1 = std::min<std::int64_t>(cx + 2, ncx - 1);
-                const real xi = P.x[i], yi = P.y[i];
-                for (std::int64_t row = std::max<std::int64_t>(cy - 2, 0);
-                     row <= std::min<std::int64_t>(cy + 2, ncy - 1); ++row) {
-                    const std::uint32_t kb = start[static_cast<std::size_t>(row * ncx + x0)];
-                    const std::uint32_t ke = start[static_cast<std::size_t>(row * ncx + x1 + 1)];
-                    for (std::uint32_t k = kb; k < ke; ++k) {
-                        const std::uint32_t j = sorted[k];
-                        const real dx = xi - P.x[j], dy = yi - P.y[j];
-                        if (dx * dx + dy * dy < r2max && j != i)
-                            ++k_found;
-                    }
-                }
-            }
-            count[i] = k_found;
-        });
-        benchmark::DoNotOptimize(count.data());
-    }
-    double nb = 0;
-    for (auto c : count)
-        nb += c;
-    counters(state, n, sim);
-    state.counters["neighbours_found"] = nb / static_cast<double>(n);
+    const double side = 2 * reach + 1;
+    state.counters["candidates_interior"] =
+        side * side * cell * cell / (sim.scene().dx * sim.scene().dx);
 }
 
 void BM_Rates(benchmark::State& state) {
@@ -204,15 +156,7 @@ BENCHMARK(BM_CellGridBuild)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_NeighbourSearch)
-    ->Arg(10'000)
-    ->Arg(100'000)
-    ->Arg(1'000'000)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK(BM_NeighbourSearchFineCells)
-    ->Arg(10'000)
-    ->Arg(100'000)
-    ->Arg(1'000'000)
+    ->ArgsProduct({{10'000, 100'000, 1'000'000}, {1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_Rates)

@@ -1,9 +1,10 @@
 // Counting-sort cell grid for neighbour search (2D).
 //
-// Cells are squares of side >= the kernel support 2h, so every neighbour of a particle
-// lies in its own cell or one of the eight around it. Cells are numbered row by row
-// (c = cy * ncx + cx), so the three cells of one row are consecutive and their particles
-// form ONE contiguous range of the sorted list: the neighbour loop is three range loops.
+// Cells are squares of side >= radius / reach (radius = the kernel support 2h, reach = 2
+// by default), so every neighbour of a particle lies within `reach` cells of its own:
+// a (2 reach + 1)^2 block. Cells are numbered row by row (c = cy * ncx + cx), so the
+// cells of one row of the block are consecutive and their particles form ONE contiguous
+// range of the sorted list: the neighbour loop is 2 reach + 1 range loops.
 //
 // The sort is a stable counting sort: particles of one cell keep their index order.
 // It runs on fixed chunks (their number depends on N only, never on the thread count),
@@ -30,21 +31,33 @@ class CellGrid {
     using index = std::uint32_t;
 
     CellGrid() = default;
-    CellGrid(Vec2 lo, Vec2 hi, real min_cell_size) { reset(lo, hi, min_cell_size); }
+    CellGrid(Vec2 lo, Vec2 hi, real radius, int reach = default_reach) {
+        reset(lo, hi, radius, false, reach);
+    }
 
-    /// periodic_x: the x extent of the domain is a period; neighbours are found across
-    /// it and r_ij is the shortest periodic image. Needs at least 3 cells across.
-    void reset(Vec2 lo, Vec2 hi, real min_cell_size, bool periodic_x = false) {
+    /// Cells per search radius. With 2, cells of side >= radius/2 are searched 5 x 5:
+    /// (5/2)^2 = 6.25 r^2 of candidates instead of the 9 r^2 of 3 x 3 cells of side r,
+    /// for a circle of pi r^2 (docs/performance.md, "Cell size").
+    static constexpr int default_reach = 2;
+
+    /// radius: the largest search radius (the kernel support); cells have side
+    /// >= radius / reach. periodic_x: the x extent of the domain is a period; neighbours
+    /// are found across it and r_ij is the shortest periodic image. Needs at least
+    /// 2 reach + 1 cells across (else the period is not searched).
+    void reset(Vec2 lo, Vec2 hi, real radius, bool periodic_x = false, int reach = default_reach) {
         lo_ = lo;
         hi_ = hi;
-        ncx_ = std::max<std::int64_t>(1, static_cast<std::int64_t>((hi.x - lo.x) / min_cell_size));
-        ncy_ = std::max<std::int64_t>(1, static_cast<std::int64_t>((hi.y - lo.y) / min_cell_size));
-        // Cells are stretched to fill the domain exactly, never shrunk below the support.
+        reach_ = std::max(1, reach);
+        const real side = radius / reach_;
+        ncx_ = std::max<std::int64_t>(1, static_cast<std::int64_t>((hi.x - lo.x) / side));
+        ncy_ = std::max<std::int64_t>(1, static_cast<std::int64_t>((hi.y - lo.y) / side));
+        // Cells are stretched to fill the domain exactly, never shrunk below radius/reach.
         inv_cx_ = static_cast<real>(ncx_) / (hi.x - lo.x);
         inv_cy_ = static_cast<real>(ncy_) / (hi.y - lo.y);
-        periodic_ = periodic_x && ncx_ >= 3;
+        periodic_ = periodic_x && ncx_ >= 2 * reach_ + 1;
         period_ = hi.x - lo.x;
     }
+    int reach() const { return reach_; }
     bool periodic_x() const { return periodic_; }
 
     std::int64_t ncx() const { return ncx_; }
@@ -114,7 +127,8 @@ class CellGrid {
 
     /// f(j, dx, dy, r2) for every particle j != i with |r_i - r_j| < radius, where
     /// (dx, dy) = r_i - r_j (the nearest periodic image with periodic_x). The order is
-    /// fixed: rows bottom to top, then sorted order.
+    /// fixed: rows bottom to top, then sorted order. radius must not exceed the one the
+    /// grid was set up with.
     template <class F>
     SEDISPH_INLINE void for_each_neighbor(std::size_t i, std::span<const real> x,
                                           std::span<const real> y, real radius, F&& f) const {
@@ -143,19 +157,20 @@ class CellGrid {
                                     f(static_cast<std::size_t>(j), dx, dy, r2);
                             }
                         };
-        for (std::int64_t row = std::max<std::int64_t>(cy - 1, 0);
-             row <= std::min<std::int64_t>(cy + 1, ncy_ - 1); ++row) {
+        const std::int64_t R = reach_, x0 = cx - R, x1 = cx + R;
+        for (std::int64_t row = std::max<std::int64_t>(cy - R, 0);
+             row <= std::min<std::int64_t>(cy + R, ncy_ - 1); ++row) {
             if (!periodic_) {
-                scan(row, std::max<std::int64_t>(cx - 1, 0),
-                     std::min<std::int64_t>(cx + 1, ncx_ - 1), std::false_type{});
-            } else if (cx == 0) {
-                scan(row, 0, 1, std::true_type{});
-                scan(row, ncx_ - 1, ncx_ - 1, std::true_type{});
-            } else if (cx == ncx_ - 1) {
-                scan(row, 0, 0, std::true_type{});
-                scan(row, cx - 1, cx, std::true_type{});
+                scan(row, std::max<std::int64_t>(x0, 0), std::min<std::int64_t>(x1, ncx_ - 1),
+                     std::false_type{});
+            } else if (x0 < 0) { // wraps at the left: two ranges, in index order
+                scan(row, 0, x1, std::true_type{});
+                scan(row, ncx_ + x0, ncx_ - 1, std::true_type{});
+            } else if (x1 > ncx_ - 1) { // wraps at the right
+                scan(row, 0, x1 - ncx_, std::true_type{});
+                scan(row, x0, ncx_ - 1, std::true_type{});
             } else {
-                scan(row, cx - 1, cx + 1, std::true_type{});
+                scan(row, x0, x1, std::true_type{});
             }
         }
     }
@@ -163,6 +178,7 @@ class CellGrid {
   private:
     Vec2 lo_{}, hi_{};
     std::int64_t ncx_ = 1, ncy_ = 1;
+    int reach_ = default_reach;
     real inv_cx_ = 1, inv_cy_ = 1;
     bool periodic_ = false;
     real period_ = 0;

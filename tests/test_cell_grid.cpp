@@ -5,6 +5,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 using namespace sedisph;
@@ -36,7 +37,9 @@ TEST_CASE("cell grid finds exactly the brute-force neighbours", "[grid]") {
     const Vec2 lo{-0.1, 0.0}, hi{0.9, 0.5};
     const real radius = 0.037;
     const Cloud c = random_cloud(3000, 42, lo, hi);
-    CellGrid grid(lo, hi, radius);
+    const int reach = GENERATE(1, 2, 3); // cells of side radius, radius/2, radius/3
+    CAPTURE(reach);
+    CellGrid grid(lo, hi, radius, reach);
     grid.build(c.x, c.y);
     CHECK(grid.inside() == 3000);
     CHECK(grid.outside().size() == 3);
@@ -55,6 +58,37 @@ TEST_CASE("cell grid finds exactly the brute-force neighbours", "[grid]") {
                 if (j != i && dx * dx + dy * dy < radius * radius)
                     slow.push_back(j);
             }
+        std::sort(fast.begin(), fast.end());
+        REQUIRE(fast == slow);
+    }
+}
+
+TEST_CASE("periodic cell grid finds the brute-force neighbours across the period", "[grid]") {
+    // A narrow domain: with reach 2 it has 5 to 7 cells across, so the search block wraps
+    // at both ends and a wrong wrap would count a particle twice or miss it.
+    const Vec2 lo{0.0, 0.0}, hi{0.2, 0.3};
+    const real radius = GENERATE(0.04, 0.066);
+    const int reach = GENERATE(1, 2);
+    CAPTURE(radius, reach);
+    const Cloud c = random_cloud(1500, 3, lo, hi);
+    CellGrid grid;
+    grid.reset(lo, hi, radius, true, reach);
+    REQUIRE(grid.periodic_x());
+    grid.build(c.x, c.y);
+    const real period = hi.x - lo.x;
+    for (std::size_t i = 0; i < 1500; ++i) {
+        std::vector<std::size_t> fast, slow;
+        grid.for_each_neighbor(i, c.x, c.y, radius, [&](std::size_t j, real dx, real, real) {
+            fast.push_back(j);
+            REQUIRE(std::abs(dx) <= 0.5 * period);
+        });
+        for (std::size_t j = 0; j < 1500; ++j) {
+            real dx = c.x[i] - c.x[j];
+            dx -= period * std::round(dx / period); // the nearest image
+            const real dy = c.y[i] - c.y[j];
+            if (j != i && dx * dx + dy * dy < radius * radius)
+                slow.push_back(j);
+        }
         std::sort(fast.begin(), fast.end());
         REQUIRE(fast == slow);
     }
