@@ -420,30 +420,32 @@ int main(int argc, char** argv) {
     // ---- surface and interface
     std::string times_s, between;
     bool all = false;
-    auto parse_times = [&] {
-        if (all || times_s.empty())
-            return std::vector<double>{};
-        return parse_list(times_s, "--times");
+    // The frame selection both subcommands share: --times t1,t2,... or --all.
+    auto add_frame_options = [&](CLI::App* sub, const std::string& times_help) {
+        auto* t = sub->add_option("--times", times_s, times_help);
+        sub->add_flag("--all", all, "Every frame")->excludes(t);
+    };
+    auto selected_times = [&](const std::string& command) {
+        if (!all && times_s.empty())
+            throw PostError(command + ": give --times t1,t2,... or --all");
+        return all ? std::vector<double>{} : parse_list(times_s, "--times");
     };
     auto* surface = app.add_subcommand("surface", "Free-surface polylines of a phase");
     surface->add_option("RUN", run_dir, "Run folder")->required();
     surface->add_option("--phase", phase, "Phase name")->capture_default_str();
-    auto* st = surface->add_option("--times", times_s, "Times t1,t2,... [s] (nearest frames)");
-    surface->add_flag("--all", all, "Every frame")->excludes(st);
+    add_frame_options(surface, "Times t1,t2,... [s] (nearest frames)");
     surface->add_option("-o,--output", out, "Output CSV")->required();
     surface->footer("Example: sedisph-post surface /tmp/post_mm --phase water --times "
                     "0.05,0.1 -o surface.csv");
     surface->callback([&] {
-        if (!all && times_s.empty())
-            throw PostError("surface: give --times t1,t2,... or --all");
-        write_table(out, surface_table(open_run(run_dir), phase, parse_times(), !quiet));
+        write_table(out,
+                    surface_table(open_run(run_dir), phase, selected_times("surface"), !quiet));
     });
 
     auto* interface = app.add_subcommand("interface", "Polylines between two phases");
     interface->add_option("RUN", run_dir, "Run folder")->required();
     interface->add_option("--between", between, "Two phases A,B (e.g. sediment,water)")->required();
-    auto* it = interface->add_option("--times", times_s, "Times t1,t2,... [s]");
-    interface->add_flag("--all", all, "Every frame")->excludes(it);
+    add_frame_options(interface, "Times t1,t2,... [s] (nearest frames)");
     interface->add_option("-o,--output", out, "Output CSV")->required();
     interface->footer("Example: sedisph-post interface RUN --between sediment,water --all -o "
                       "interface.csv");
@@ -451,10 +453,8 @@ int main(int argc, char** argv) {
         const auto names = split_names(between);
         if (names.size() != 2)
             throw PostError("--between: give two phase names A,B");
-        if (!all && times_s.empty())
-            throw PostError("interface: give --times t1,t2,... or --all");
-        write_table(out,
-                    interface_table(open_run(run_dir), names[0], names[1], parse_times(), !quiet));
+        write_table(out, interface_table(open_run(run_dir), names[0], names[1],
+                                         selected_times("interface"), !quiet));
     });
 
     // ---- probe
