@@ -44,18 +44,36 @@ template <class F> void for_each_array(Particles& P, F&& f) {
     f("motion", P.motion);
 }
 
+/// Appends to `out`, or streams to a file (no second copy of the state in memory: at 1M
+/// particles that copy was 113 MB); either way it keeps the FNV-1a checksum of what it wrote.
 class Writer {
   public:
+    explicit Writer(std::ostream* sink = nullptr) : sink_(sink) {}
     template <class T> void pod(const T& v) {
         static_assert(std::is_trivially_copyable_v<T>);
         raw(&v, sizeof v);
     }
-    void raw(const void* p, std::size_t n) { out.append(static_cast<const char*>(p), n); }
+    void raw(const void* p, std::size_t n) {
+        hash_ = fnv1a64(p, n, hash_);
+        if (sink_)
+            sink_->write(static_cast<const char*>(p), static_cast<std::streamsize>(n));
+        else
+            out.append(static_cast<const char*>(p), n);
+    }
     void str(const std::string& s) {
         pod(static_cast<std::uint64_t>(s.size()));
         raw(s.data(), s.size());
     }
+    /// The checksum of everything written so far, then the checksum itself.
+    void finish() {
+        const std::uint64_t sum = hash_;
+        pod(sum);
+    }
     std::string out;
+
+  private:
+    std::ostream* sink_;
+    std::uint64_t hash_ = 14695981039346656037ull;
 };
 
 class Reader {
@@ -105,8 +123,10 @@ std::uint64_t fnv1a64(const void* data, std::size_t n, std::uint64_t h) {
     return h;
 }
 
-std::string encode_checkpoint(const Checkpoint& c) {
-    Writer w;
+namespace {
+/// Everything but the trailing checksum; the particle arrays from `P` (c.particles of a
+/// captured checkpoint, or the live state when the run saves without a copy).
+void encode(Writer& w, const Checkpoint& c, const Particles& P) {
     w.raw(magic, sizeof magic);
     w.pod(checkpoint_format_version);
     w.pod(byte_order_mark);
@@ -118,9 +138,9 @@ std::string encode_checkpoint(const Checkpoint& c) {
     w.pod(c.removed);
     w.pod(c.last_dt);
     w.pod(c.last_limit);
-    const std::uint64_t n = c.particles.size();
+    const std::uint64_t n = P.size();
     w.pod(n);
-    for_each_array(const_cast<Particles&>(c.particles), [&](const char* name, auto& a) {
+    for_each_array(const_cast<Particles&>(P), [&](const char* name, auto& a) {
         using T = typename std::decay_t<decltype(a)>::value_type;
         w.str(name);
         w.pod(static_cast<std::uint32_t>(sizeof(T)));
@@ -145,8 +165,13 @@ std::string encode_checkpoint(const Checkpoint& c) {
     w.pod(s.wall_seconds);
     w.pod(s.output_seconds);
     w.pod(s.particle_steps);
-    const std::uint64_t sum = fnv1a64(w.out.data(), w.out.size());
-    w.pod(sum);
+}
+} // namespace
+
+std::string encode_checkpoint(const Checkpoint& c) {
+    Writer w;
+    encode(w, c, c.particles);
+    w.finish();
     return std::move(w.out);
 }
 
@@ -221,12 +246,17 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& name) 
 }
 
 void write_checkpoint(const fs::path& file, const Checkpoint& c) {
-    const std::string bytes = encode_checkpoint(c);
+    write_checkpoint(file, c, c.particles);
+}
+
+void write_checkpoint(const fs::path& file, const Checkpoint& c, const Particles& particles) {
     write_atomically(file, [&](const fs::path& tmp) {
         std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
         if (!f)
             throw WriteError("cannot create " + tmp.string() + ": " + std::strerror(errno));
-        f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+        Writer w(&f);
+        encode(w, c, particles);
+        w.finish();
         f.flush();
         if (!f)
             throw WriteError("cannot write " + tmp.string() +
@@ -245,7 +275,8 @@ Checkpoint read_checkpoint(const fs::path& file) {
 }
 
 Checkpoint capture_checkpoint(const Simulation& sim, std::string git_revision,
-                              std::uint64_t scene_fingerprint, std::string status) {
+                              std::uint64_t scene_fingerprint, std::string status,
+                              bool copy_particles) {
     Checkpoint c;
     c.git_revision = std::move(git_revision);
     c.scene_fingerprint = scene_fingerprint;
@@ -255,7 +286,8 @@ Checkpoint capture_checkpoint(const Simulation& sim, std::string git_revision,
     c.removed = sim.removed();
     c.last_dt = sim.last_dt();
     c.last_limit = static_cast<std::uint32_t>(sim.last_limit());
-    c.particles = sim.particles();
+    if (copy_particles)
+        c.particles = sim.particles();
     return c;
 }
 

@@ -58,9 +58,11 @@ struct Checkpoint {
 };
 
 /// The simulation's part of a checkpoint: clock, last step and every particle array (the
-/// caller adds the run schedule).
+/// caller adds the run schedule). copy_particles = false leaves `particles` empty, for a
+/// checkpoint written at once from the live state (write_checkpoint's 3-argument form).
 Checkpoint capture_checkpoint(const Simulation& sim, std::string git_revision,
-                              std::uint64_t scene_fingerprint, std::string status);
+                              std::uint64_t scene_fingerprint, std::string status,
+                              bool copy_particles = true);
 
 /// FNV-1a 64 of a byte string.
 std::uint64_t fnv1a64(const void* data, std::size_t n, std::uint64_t h = 14695981039346656037ull);
@@ -70,8 +72,11 @@ std::string encode_checkpoint(const Checkpoint& c);
 /// checksum, truncation or inconsistent array.
 Checkpoint decode_checkpoint(const std::string& bytes, const std::string& name);
 
-/// Atomic write (temporary, fsync, rename); throws WriteError.
+/// Atomic write (temporary, fsync, rename), streamed; throws WriteError. The second form
+/// takes the particle arrays from `particles` instead of c.particles (no copy of the state).
 void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c);
+void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c,
+                      const Particles& particles);
 Checkpoint read_checkpoint(const std::filesystem::path& file);
 
 } // namespace sedisph::io

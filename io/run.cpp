@@ -224,8 +224,11 @@ int run_loop(Simulation& sim, const fs::path& dir, bool quiet, int threads, RunS
         return wall_before + std::chrono::duration<double>(clock_type::now() - t_start).count();
     };
 
-    auto make_checkpoint = [&](const char* status) {
-        Checkpoint c = capture_checkpoint(sim, git_revision(), fingerprint, status);
+    // The state at the last finished frame: what a fault or a write error leaves as the
+    // checkpoint, so that resume restarts from a valid state and a consistent schedule.
+    Checkpoint last_good;
+    auto make_checkpoint = [&](const char* status, bool copy_particles = true) {
+        Checkpoint c = capture_checkpoint(sim, git_revision(), fingerprint, status, copy_particles);
         c.schedule = s;
         c.schedule.wall_seconds = wall();
         return c;
@@ -234,6 +237,17 @@ int run_loop(Simulation& sim, const fs::path& dir, bool quiet, int threads, RunS
     auto save_checkpoint = [&](const Checkpoint& c) {
         write_checkpoint(dir / checkpoint_name, c);
         checkpoint_time = c.time;
+    };
+    // The live state, written without a copy of it (the peak memory of a run).
+    auto save_current = [&](const char* status) {
+        write_checkpoint(dir / checkpoint_name, make_checkpoint(status, false), sim.particles());
+        checkpoint_time = sim.time();
+    };
+    // last_good holds one copy of the state; the old copy goes before the new one is made,
+    // so that two never coexist.
+    auto keep_last_good = [&] {
+        last_good = Checkpoint{};
+        last_good = make_checkpoint("fault");
     };
 
     auto write_log_line = [&] {
@@ -262,9 +276,6 @@ int run_loop(Simulation& sim, const fs::path& dir, bool quiet, int threads, RunS
     std::string status = "completed";
     int code = exit_ok;
     std::string fault_message;
-    // The state at the last finished frame: what a fault or a write error leaves as the
-    // checkpoint, so that resume restarts from a valid state and a consistent schedule.
-    Checkpoint last_good;
     try {
         if (fresh) {
             s.log = log_header;
@@ -274,7 +285,7 @@ int run_loop(Simulation& sim, const fs::path& dir, bool quiet, int threads, RunS
             write_pvd(dir / "run.pvd", s.frames);
             write_text_atomically(dir / "log.csv", s.log);
         }
-        last_good = make_checkpoint("fault");
+        keep_last_good();
         const real interval = sc.output_interval;
         const real log_interval = sc.log_interval > 0 ? sc.log_interval : interval;
         const real eps_t = 1e-9 * interval;
@@ -329,12 +340,12 @@ int run_loop(Simulation& sim, const fs::path& dir, bool quiet, int threads, RunS
                     ++s.next_log;
             }
             if (at_frame)
-                last_good = make_checkpoint("fault");
+                keep_last_good();
             if (at_checkpoint) {
                 while (static_cast<double>(s.next_checkpoint) * s.checkpoint_every <=
                        sim.time() + eps_t)
                     ++s.next_checkpoint;
-                save_checkpoint(make_checkpoint("running"));
+                save_current("running");
             }
             if (at_frame && !quiet && !tty)
                 std::cout << "  t = " << sim.time() << " s, step " << sim.steps() << ", frame "
@@ -368,7 +379,7 @@ int run_loop(Simulation& sim, const fs::path& dir, bool quiet, int threads, RunS
             }
         }
         if (code == exit_ok)
-            save_checkpoint(make_checkpoint("completed"));
+            save_current("completed");
     } catch (const SimulationFault& e) {
         status = "fault";
         fault_message = e.what();

@@ -7,9 +7,9 @@
 // range of the sorted list: the neighbour loop is 2 reach + 1 range loops.
 //
 // The sort is a stable counting sort: particles of one cell keep their index order.
-// It runs on fixed chunks (their number depends on N only, never on the thread count),
-// so the sorted order, the neighbour order and every floating-point sum built on it are
-// the same whatever the number of threads.
+// It runs on fixed chunks (their number depends on N and the cell count only, never on
+// the thread count), so the sorted order, the neighbour order and every floating-point
+// sum built on it are the same whatever the number of threads.
 //
 // Particles outside the domain go to one extra bucket after the last cell; they are
 // never anyone's neighbour, and `outside()` lists them so the solver can remove them.
@@ -83,8 +83,13 @@ class CellGrid {
         parallel_for_each(
             n, [&](std::size_t i) { cell_[i] = static_cast<index>(cell_of(x[i], y[i])); });
 
-        // Chunk count depends on n only: 64k particles per chunk, at most 16 chunks.
-        const std::size_t chunks = std::clamp<std::size_t>((n + 65535) / 65536, 1, 16);
+        // The chunk count depends on n and the cell count only, never on the threads:
+        // chunks of >= 64k particles, at most 16, and never more than keep the per-chunk
+        // counts (chunks x cells) within one per particle: a sparse grid (1M particles in
+        // 3M cells of side h) sorts in one chunk instead of holding 16 x 4 bytes per cell,
+        // 200 bytes per particle there (docs/performance.md, "Memory").
+        const std::size_t chunks =
+            std::clamp<std::size_t>(std::min((n + 65535) / 65536, n / nc), 1, 16);
         const std::size_t chunk_len = (n + chunks - 1) / chunks;
         counts_.assign(chunks * nc, 0);
         tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
