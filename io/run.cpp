@@ -267,6 +267,7 @@ int run_loop(Simulation& sim, const fs::path& dir, bool quiet, int threads, RunS
         std::snprintf(name, sizeof name, "frames/particles_%06zu.vtu", s.frames.size());
         const Rates* rheology =
             sc.non_newtonian() || sc.multiphase() ? &sim.compute_rates() : nullptr;
+        sim.release_step_scratch(); // the frame is the run's memory peak
         write_vtu(dir / name, sim.particles(), sc, {sim.time(), sc.fields, sc.compress, rheology});
         s.frames.emplace_back(sim.time(), name);
         write_pvd(dir / "run.pvd", s.frames);

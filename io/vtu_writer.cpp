@@ -23,6 +23,7 @@
 #include <charconv>
 #include <cstring>
 #include <sstream>
+#include <type_traits>
 
 namespace sedisph::io {
 
@@ -33,11 +34,27 @@ bool wants(const FrameInfo& info, const char* name) {
     return std::find(info.fields.begin(), info.fields.end(), name) != info.fields.end();
 }
 
+// Contiguous arrays are handed to VTK without a copy (save = 1: VTK never frees or
+// writes them; the writer only reads them, within write_vtu): at 1M particles the copies
+// were 30 bytes/particle of the run's peak memory (docs/performance.md, "Memory").
 vtkNew<vtkDoubleArray> scalar(const char* name, const std::vector<real>& v) {
     vtkNew<vtkDoubleArray> a;
     a->SetName(name);
-    a->SetNumberOfValues(static_cast<vtkIdType>(v.size()));
-    std::copy(v.begin(), v.end(), a->GetPointer(0));
+    if constexpr (std::is_same_v<real, double>) {
+        a->SetArray(const_cast<double*>(v.data()), static_cast<vtkIdType>(v.size()), 1);
+    } else {
+        a->SetNumberOfValues(static_cast<vtkIdType>(v.size()));
+        std::copy(v.begin(), v.end(), a->GetPointer(0));
+    }
+    return a;
+}
+
+template <class VtkArray, class T>
+vtkNew<VtkArray> wrap(const char* name, const T* data, vtkIdType n) {
+    static_assert(sizeof(T) == sizeof(typename VtkArray::ValueType));
+    vtkNew<VtkArray> a;
+    a->SetName(name);
+    a->SetArray(reinterpret_cast<typename VtkArray::ValueType*>(const_cast<T*>(data)), n, 1);
     return a;
 }
 
@@ -100,28 +117,12 @@ void write_vtu(const fs::path& path, const Particles& P, const SceneSpec& scene,
         pd->AddArray(scalar("density", P.rho));
     if (wants(info, "mass"))
         pd->AddArray(scalar("mass", P.m));
-    if (wants(info, "phase")) {
-        vtkNew<vtkUnsignedCharArray> a;
-        a->SetName("phase");
-        a->SetNumberOfValues(n);
-        std::copy(P.phase.begin(), P.phase.end(), a->GetPointer(0));
-        pd->AddArray(a);
-    }
-    if (wants(info, "kind")) {
-        vtkNew<vtkUnsignedCharArray> a;
-        a->SetName("kind");
-        a->SetNumberOfValues(n);
-        for (vtkIdType i = 0; i < n; ++i)
-            a->SetValue(i, static_cast<unsigned char>(P.kind[static_cast<std::size_t>(i)]));
-        pd->AddArray(a);
-    }
-    if (wants(info, "id")) {
-        vtkNew<vtkTypeUInt32Array> a;
-        a->SetName("id");
-        a->SetNumberOfValues(n);
-        std::copy(P.id.begin(), P.id.end(), a->GetPointer(0));
-        pd->AddArray(a);
-    }
+    if (wants(info, "phase"))
+        pd->AddArray(wrap<vtkUnsignedCharArray>("phase", P.phase.data(), n));
+    if (wants(info, "kind")) // Kind is a uint8 enum: 0 fluid, 1 wall
+        pd->AddArray(wrap<vtkUnsignedCharArray>("kind", P.kind.data(), n));
+    if (wants(info, "id"))
+        pd->AddArray(wrap<vtkTypeUInt32Array>("id", P.id.data(), n));
 
     if (const Rates* rh = info.rheology) {
         if (wants(info, "viscosity"))

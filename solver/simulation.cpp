@@ -319,8 +319,16 @@ real Simulation::stable_dt(DtLimit& limit) const {
     return dt;
 }
 
+void Simulation::release_step_scratch() {
+    for (auto* a : {&xh_, &yh_, &vxh_, &vyh_, &rhoh_, &ph_})
+        std::vector<real>().swap(*a);
+}
+
 void Simulation::size_scratch() {
     const std::size_t n = P_.size();
+    for (auto* a : {&xh_, &yh_, &vxh_, &vyh_, &rhoh_, &ph_})
+        if (a->size() != n)
+            a->resize(n);
     if (rates_.ax.size() == n)
         return;
     rates_.resize(n);
@@ -341,8 +349,6 @@ void Simulation::size_scratch() {
     }
     if (scene_.multiphase())
         rates_.concentration.resize(n);
-    for (auto* a : {&xh_, &yh_, &vxh_, &vyh_, &rhoh_, &ph_})
-        a->resize(n);
 }
 
 const Rates& Simulation::compute_rates() {

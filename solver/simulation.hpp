@@ -116,6 +116,9 @@ class Simulation {
     /// Rates (Dv/Dt, Drho/Dt) of the current state, without advancing or reordering:
     /// for tests of the operators and for diagnostics.
     const Rates& compute_rates();
+    /// Frees the half-step state (48 bytes/particle), dead between steps; the next step
+    /// allocates it again. The run calls it before writing a frame, the peak of its memory.
+    void release_step_scratch();
     /// The rates of the last evaluation (after compute_rates(): of the current state),
     /// with the rheology fields of non-Newtonian scenes.
     const Rates& rates() const { return rates_; }
