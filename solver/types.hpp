@@ -14,8 +14,15 @@
 /// For the small functions of the neighbour loop (kernels, pair models): GCC stops
 /// inlining them once the loop body grows, which cost the force loop 38 % (measured with
 /// benchmarks/bench_solver.cpp), so the hot ones say so explicitly.
+/// Debug and sanitizer builds (no optimisation) leave inlining to the compiler: forcing it
+/// there only makes solver/registry.cpp slow to compile.
+#if defined(__OPTIMIZE__)
 #define SEDISPH_INLINE [[gnu::always_inline]] inline
 #define SEDISPH_LAMBDA_INLINE __attribute__((always_inline))
+#else
+#define SEDISPH_INLINE inline
+#define SEDISPH_LAMBDA_INLINE
+#endif
 
 /// Runtime instruction-set dispatch for the neighbour loops: GCC compiles the marked
 /// function once per listed instruction set and the loader picks the best the CPU has
