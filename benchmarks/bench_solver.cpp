@@ -4,6 +4,8 @@
 //   Rates          Simulation::compute_rates(): one grid build + one neighbour loop
 //                  (the force evaluation; a step does two)
 //   Step           Simulation::step(): sort/reorder, two force evaluations, integration
+// Rates and Step take a second argument: 1 = the pair-once loop (the solver's own for
+// Newtonian scenes), 0 = the gather loop (each pair evaluated twice), for comparison.
 // Counters: time_per_particle (wall time per particle per iteration, printed with an SI
 // prefix: 150n = 150 ns) and items_per_second (particles/s).
 // Threads: --threads=N (default: all cores), parsed before Google Benchmark's flags.
@@ -60,12 +62,15 @@ SceneSpec water_box(long fluid_particles) {
     return s;
 }
 
-/// One simulation per size, built once (the 1M-particle build takes seconds).
-Simulation& sim_of(long n) {
-    static std::map<long, std::unique_ptr<Simulation>> cache;
-    auto& p = cache[n];
+/// One simulation per size and pair loop, built once (the 1M-particle build takes
+/// seconds). pair_once = 0: the gather loop (each pair evaluated twice), 1: pair-once.
+Simulation& sim_of(long n, long pair_once = 1) {
+    static std::map<std::pair<long, long>, std::unique_ptr<Simulation>> cache;
+    auto& p = cache[{n, pair_once}];
     if (!p) {
-        p = std::make_unique<Simulation>(water_box(n));
+        SceneSpec spec = water_box(n);
+        spec.pair_once = pair_once != 0;
+        p = std::make_unique<Simulation>(spec);
         p->step(1e9); // sorts the particles by cell, as every later step finds them
     }
     return *p;
@@ -131,7 +136,7 @@ void BM_NeighbourSearch(benchmark::State& state) {
 }
 
 void BM_Rates(benchmark::State& state) {
-    Simulation& sim = sim_of(state.range(0));
+    Simulation& sim = sim_of(state.range(0), state.range(1));
     for (auto _ : state) {
         const Rates& r = sim.compute_rates();
         benchmark::DoNotOptimize(r.ax.data());
@@ -140,7 +145,7 @@ void BM_Rates(benchmark::State& state) {
 }
 
 void BM_Step(benchmark::State& state) {
-    Simulation& sim = sim_of(state.range(0));
+    Simulation& sim = sim_of(state.range(0), state.range(1));
     for (auto _ : state)
         sim.step(1e9);
     counters(state, sim.particles().size(), sim);
@@ -160,15 +165,11 @@ BENCHMARK(BM_NeighbourSearch)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_Rates)
-    ->Arg(10'000)
-    ->Arg(100'000)
-    ->Arg(1'000'000)
+    ->ArgsProduct({{10'000, 100'000, 1'000'000}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_Step)
-    ->Arg(10'000)
-    ->Arg(100'000)
-    ->Arg(1'000'000)
+    ->ArgsProduct({{10'000, 100'000, 1'000'000}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

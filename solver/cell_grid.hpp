@@ -119,6 +119,9 @@ class CellGrid {
             for (std::size_t i = b; i < e; ++i)
                 sorted_[pos[cell_[i]]++] = static_cast<index>(i);
         });
+        identity_ = true;
+        for (std::size_t k = 0; identity_ && k < n; ++k)
+            identity_ = sorted_[k] == k;
     }
 
     /// Particle indices in cell order; the inside ones first, then the outside bucket.
@@ -129,6 +132,9 @@ class CellGrid {
         return std::span<const index>(sorted_).subspan(inside());
     }
     std::size_t cell_of_particle(std::size_t i) const { return cell_[i]; }
+    /// sorted()[k] == k for every k: the particles are stored in cell order (after the
+    /// solver's reorder), and the loops can skip the index indirection.
+    bool identity() const { return identity_; }
 
     /// f(j, dx, dy, r2) for every particle j != i with |r_i - r_j| < radius, where
     /// (dx, dy) = r_i - r_j (the nearest periodic image with periodic_x). The order is
@@ -180,12 +186,91 @@ class CellGrid {
         }
     }
 
+    /// Blocks of the pair-once traversal: squares of block_side x block_side cells.
+    /// Fixed (never from the thread count), so the order of every sum built on it is too.
+    static constexpr std::int64_t block_side = 8;
+    std::int64_t blocks_x() const { return (ncx_ + block_side - 1) / block_side; }
+    std::int64_t blocks_y() const { return (ncy_ + block_side - 1) / block_side; }
+
+    /// Pair-once traversal of one block: visit(i, half) for each particle i of the block's
+    /// cells (rows bottom to top, then sorted order), where half(f) calls f(j, dx, dy, r2)
+    /// for the neighbours j of i (|r_i - r_j| < radius, (dx, dy) = r_i - r_j) in i's half
+    /// of the stencil: after i in its own row (within reach cells to the right), or in the
+    /// reach rows above. Over all blocks every unordered pair is seen exactly once.
+    /// Particle i's own slot and those of its half neighbours lie in the block, its right
+    /// neighbour, its left neighbour, or the three blocks above those:
+    /// for_each_block_coloured never runs two such blocks at once. Not periodic.
+    template <bool Identity = false, class Visit>
+    SEDISPH_INLINE void for_each_half_in_block(std::int64_t bx, std::int64_t by,
+                                               std::span<const real> x, std::span<const real> y,
+                                               real radius, Visit&& visit) const {
+        const real r2max = radius * radius;
+        const std::int64_t R = reach_;
+        const std::int64_t cx0 = bx * block_side, cx1 = std::min(cx0 + block_side, ncx_);
+        const std::int64_t cy0 = by * block_side, cy1 = std::min(cy0 + block_side, ncy_);
+        for (std::int64_t cy = cy0; cy < cy1; ++cy) {
+            const std::int64_t top = std::min(cy + R, ncy_ - 1);
+            for (std::int64_t cx = cx0; cx < cx1; ++cx) {
+                const std::size_t c = static_cast<std::size_t>(cy * ncx_ + cx);
+                const index kb = start_[c], ke = start_[c + 1];
+                if (kb == ke)
+                    continue;
+                const std::int64_t xa = std::max<std::int64_t>(cx - R, 0);
+                const std::int64_t xb = std::min(cx + R, ncx_ - 1);
+                const index row_end = start_[static_cast<std::size_t>(cy * ncx_ + xb + 1)];
+                for (index k = kb; k < ke; ++k) {
+                    const index i = Identity ? k : sorted_[k];
+                    const real xi = x[i], yi = y[i];
+                    auto half = [&](auto&& f) SEDISPH_LAMBDA_INLINE {
+                        auto scan = [&](index b, index e) SEDISPH_LAMBDA_INLINE {
+                            for (index m = b; m < e; ++m) {
+                                const index j = Identity ? m : sorted_[m];
+                                const real dx = xi - x[j], dy = yi - y[j];
+                                const real r2 = dx * dx + dy * dy;
+                                if (r2 < r2max)
+                                    f(static_cast<std::size_t>(j), dx, dy, r2);
+                            }
+                        };
+                        scan(k + 1, row_end);
+                        for (std::int64_t row = cy + 1; row <= top; ++row)
+                            scan(start_[static_cast<std::size_t>(row * ncx_ + xa)],
+                                 start_[static_cast<std::size_t>(row * ncx_ + xb + 1)]);
+                    };
+                    visit(static_cast<std::size_t>(i), half);
+                }
+            }
+        }
+    }
+
+    /// f(bx, by) for every block, in six colour phases (bx mod 3, by mod 2): blocks of one
+    /// colour are at least 3 apart in x or 2 in y, so the particles they write (above)
+    /// are disjoint and one colour runs in parallel without atomics. The blocks of a
+    /// colour are independent and each runs whole on one thread, so the order of the
+    /// additions to any particle does not depend on the thread count.
+    template <class Block> void for_each_block_coloured(Block&& f) const {
+        const std::int64_t nbx = blocks_x(), nby = blocks_y();
+        for (std::int64_t colour = 0; colour < 6; ++colour) {
+            const std::int64_t ox = colour % 3, oy = colour / 3;
+            const std::int64_t nx = (nbx - ox + 2) / 3, ny = (nby - oy + 1) / 2;
+            if (nx <= 0 || ny <= 0)
+                continue;
+            parallel_for_each_hot(
+                static_cast<std::size_t>(nx * ny),
+                [&](std::size_t t) SEDISPH_LAMBDA_INLINE {
+                    const std::int64_t a = static_cast<std::int64_t>(t);
+                    f(ox + 3 * (a % nx), oy + 2 * (a / nx));
+                },
+                1);
+        }
+    }
+
   private:
     Vec2 lo_{}, hi_{};
     std::int64_t ncx_ = 1, ncy_ = 1;
     int reach_ = default_reach;
     real inv_cx_ = 1, inv_cy_ = 1;
     bool periodic_ = false;
+    bool identity_ = false;
     real period_ = 0;
     std::vector<index> cell_;   // cell of each particle
     std::vector<index> counts_; // per (chunk, cell) scratch

@@ -1,6 +1,8 @@
-// The only place the solver talks to TBB. Every loop is a gather (each index writes its
-// own slot), and every reduction is tbb::parallel_deterministic_reduce over a fixed
-// grain, so results do not depend on the number of threads.
+// The only place the solver talks to TBB (with the cell grid's chunked sort). Every loop
+// is a gather (each index writes its own slot) or, for the pair-once neighbour loop, runs
+// over blocks coloured so that concurrent tasks write disjoint particles
+// (CellGrid::for_each_block_coloured); every reduction is tbb::parallel_deterministic_reduce
+// over a fixed grain. No atomics anywhere, and results do not depend on the thread count.
 #pragma once
 
 #include <tbb/blocked_range.h>
@@ -34,8 +36,9 @@ template <class F> SEDISPH_ISA_CLONES void for_each_in_range(std::size_t b, std:
 
 /// parallel_for_each for the neighbour loops: the same partition, with the loop body
 /// (which must be always_inline) compiled for each instruction set.
-template <class F> void parallel_for_each_hot(std::size_t n, F&& f) {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, parallel_grain),
+template <class F>
+void parallel_for_each_hot(std::size_t n, F&& f, std::size_t grain = parallel_grain) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
                       [&](const tbb::blocked_range<std::size_t>& r) {
                           for_each_in_range(r.begin(), r.end(), f);
                       });

@@ -14,8 +14,10 @@
 // volume pressure form -(1/rho_i) sum (m_j/rho_j)(P_i + P_j) grad W. Single-phase scenes
 // compile the loop without any of it.
 //
-// Gather only: particle i sums over its neighbours and writes its own slots, so there
-// are no atomics and the summation order is that of the cell grid (thread-independent).
+// Two loops over the pairs, no atomics in either, each with a summation order fixed by
+// the cell grid (thread-independent): Newtonian scenes evaluate each pair once and
+// give j its share, in coloured blocks of cells (pair_once); rheology and two-phase
+// scenes gather (particle i sums over all its neighbours and writes its own slots).
 // Wall particles: `dynamic` walls take part as ordinary SPH neighbours (pressure from
 // their own density; velocity prescribed) and get a density rate from the fluid around
 // them; `repulsive` walls act only through RepulsiveWallMonaghanKos1999.
@@ -62,23 +64,28 @@ struct RatesLoop {
                   "across a density jump only the volume continuity form (eq. 6) holds");
 
     static void run(const RateContext& ctx, const StateView& s, Rates& out) {
+        if constexpr (Sps || NonNewtonian)
+            velocity_gradient_pass(ctx, s, out);
+        if constexpr (Phys == LoopPhysics::newtonian) {
+            if (ctx.scene->pair_once && !ctx.grid->periodic_x()) {
+                pair_once(ctx, s, out);
+                return;
+            }
+        }
+        gather(ctx, s, out);
+    }
+
+    static void velocity_gradient_pass(const RateContext& ctx, const StateView& s, Rates& out) {
         const Particles& P = *ctx.P;
         const CellGrid& grid = *ctx.grid;
         const SceneSpec& sc = *ctx.scene;
         const std::size_t n = P.size();
         const K kernel(ctx.h);
-        const real h = ctx.h, eta2 = ctx.eta2, support = ctx.support;
+        const real support = ctx.support;
         const std::span<const real> xs(s.x, n), ys(s.y, n);
-        const Vec2 gravity = sc.gravity;
-
-        Viscosity visc = make_viscosity(ctx);
-        Diffusion diff = make_diffusion(ctx);
-        const RepulsiveWallMonaghanKos1999 wall{2 * h, ctx.wall_spacing, sc.repulsive_k,
-                                                ctx.inv_2g_hswl};
         SpsSmagorinsky sps{sc.sps_cs, sc.sps_ci, sc.dx};
-
         [[maybe_unused]] const bool pore = !out.pore_pressure.empty();
-        if constexpr (Sps || NonNewtonian) {
+        {
             // Pass 1: the SPH velocity gradient of each fluid particle,
             //   du_a/dx_b = sum_j (m_j/rho_j) (u_j - u_i)_a F r_ij,b,
             // then its SPS stress and/or its effective viscosity (models/rheology.hpp).
@@ -165,6 +172,23 @@ struct RatesLoop {
                 }
             });
         }
+    }
+
+    /// The gather loop: particle i sums over all its neighbours and writes its own slots.
+    static void gather(const RateContext& ctx, const StateView& s, Rates& out) {
+        const Particles& P = *ctx.P;
+        const CellGrid& grid = *ctx.grid;
+        const SceneSpec& sc = *ctx.scene;
+        const std::size_t n = P.size();
+        const K kernel(ctx.h);
+        const real h = ctx.h, eta2 = ctx.eta2, support = ctx.support;
+        const std::span<const real> xs(s.x, n), ys(s.y, n);
+        const Vec2 gravity = sc.gravity;
+
+        Viscosity visc = make_viscosity(ctx);
+        Diffusion diff = make_diffusion(ctx);
+        const RepulsiveWallMonaghanKos1999 wall{2 * h, ctx.wall_spacing, sc.repulsive_k,
+                                                ctx.inv_2g_hswl};
         const bool harmonic = sc.viscosity_average == ViscosityAverage::harmonic;
         [[maybe_unused]] const bool volume_pressure =
             sc.pressure_gradient == PressureGradient::volume;
@@ -313,6 +337,206 @@ struct RatesLoop {
             out.drho[i] = acc.drho;
             out.max_mu[i] = max_mu;
             out.neighbours[i] = static_cast<std::uint16_t>(std::min(count, 65535u));
+        });
+    }
+
+    /// The pair-once loop (Newtonian scenes; not across a periodic boundary): each pair
+    /// (i, j) within the support is evaluated once, by the particle that comes first in
+    /// the half stencil (CellGrid::for_each_half_in_block). Its momentum terms are computed
+    /// per unit masses, t_ij, and i gets m_j t_ij, j gets -m_i t_ij: every momentum term
+    /// of this loop (pressure, artificial or laminar viscosity with the no-slip factor,
+    /// SPS) is antisymmetric in i <-> j, so this is the gather's sum regrouped. The
+    /// continuity and diffusion terms get each side's own factors; a repulsive wall force
+    /// acts on the fluid particle only. The two loops agree to round-off (tested), and
+    /// half the pair work and half the distance tests are saved (docs/performance.md).
+    /// Blocks of cells run in six colour phases, so no two concurrent tasks write the
+    /// same particle (no atomics) and every sum has a fixed order (bitwise identical
+    /// results for any thread count).
+    static void pair_once(const RateContext& ctx, const StateView& s, Rates& out) {
+        static_assert(Phys == LoopPhysics::newtonian);
+        const Particles& P = *ctx.P;
+        const CellGrid& grid = *ctx.grid;
+        const SceneSpec& sc = *ctx.scene;
+        const std::size_t n = P.size();
+        const K kernel(ctx.h);
+        const real h = ctx.h, eta2 = ctx.eta2, support = ctx.support;
+        const std::span<const real> xs(s.x, n), ys(s.y, n);
+        const Vec2 gravity = sc.gravity;
+        constexpr bool dynamic = Boundary == BoundaryKind::dynamic;
+        constexpr bool morris = std::is_same_v<Viscosity, ViscosityMorris1997>;
+
+        Viscosity visc = make_viscosity(ctx);
+        Diffusion diff = make_diffusion(ctx);
+        const RepulsiveWallMonaghanKos1999 wall{2 * h, ctx.wall_spacing, sc.repulsive_k,
+                                                ctx.inv_2g_hswl};
+
+        parallel_for_each(n, [&](std::size_t i) {
+            out.ax[i] = out.ay[i] = out.drho[i] = out.max_mu[i] = 0;
+            out.neighbours[i] = 0;
+        });
+        // The sums, through pointers that alias nothing else (the state is read-only).
+        real* __restrict o_ax = out.ax.data();
+        real* __restrict o_ay = out.ay.data();
+        real* __restrict o_drho = out.drho.data();
+        real* __restrict o_mu = out.max_mu.data();
+        std::uint16_t* __restrict o_nb = out.neighbours.data();
+        auto add_neighbour = [&](std::size_t j, real mu) SEDISPH_LAMBDA_INLINE {
+            o_mu[j] = std::max(o_mu[j], mu);
+            o_nb[j] = static_cast<std::uint16_t>(o_nb[j] + (o_nb[j] != 65535));
+        };
+
+        auto particle = [&](std::size_t i, auto&& half) SEDISPH_LAMBDA_INLINE {
+            const bool fluid_i = P.kind[i] == Kind::fluid;
+            // Particles with rates: fluid, and dynamic walls (a density rate).
+            const bool rates_i = fluid_i || dynamic;
+            const PhaseConstants& ph_i = ctx.phases[P.phase[i]];
+            const real rho_i = s.rho[i], p_i = s.p[i], m_i = P.m[i];
+            const real inv_rho_i = 1 / rho_i;
+            const real pr_i = p_i * inv_rho_i * inv_rho_i;
+            const real vx_i = s.vx[i], vy_i = s.vy[i], y_i = s.y[i];
+            Acc acc;
+            real max_mu = 0;
+            unsigned count = 0;
+
+            half([&](std::size_t j, real dx, real dy, real r2) SEDISPH_LAMBDA_INLINE {
+                const bool fluid_j = P.kind[j] == Kind::fluid;
+                if constexpr (!dynamic) // two repulsive wall particles: nothing
+                    if (!fluid_i && !fluid_j)
+                        return;
+                Pair q;
+                q.dx = dx;
+                q.dy = dy;
+                q.r2 = r2;
+                q.dvx = vx_i - s.vx[j];
+                q.dvy = vy_i - s.vy[j];
+                const real vr = q.dvx * dx + q.dvy * dy;
+                const real rho_j = s.rho[j], r2e = r2 + eta2, rho_sum = rho_i + rho_j;
+                const real inv = 1 / (r2e * rho_j * rho_sum);
+                q.inv_r2e = inv * rho_j * rho_sum;
+                q.inv_rho_j = inv * r2e * rho_sum;
+                q.inv_rho_sum = inv * r2e * rho_j;
+                const real mu = std::abs(h * vr * q.inv_r2e);
+                if (rates_i) {
+                    ++count;
+                    max_mu = std::max(max_mu, mu);
+                }
+                if (dynamic || fluid_j)
+                    add_neighbour(j, mu);
+                if constexpr (!dynamic) {
+                    if (!fluid_j) {
+                        wall.apply(q, acc, P.nx[j], P.ny[j], P.eps_z[j], s.vx[j], s.vy[j], ph_i.c0,
+                                   0.01 * ph_i.c0 * ph_i.c0 / h);
+                        return;
+                    }
+                    if (!fluid_i) { // the force on j, seen from j
+                        Pair qj = q;
+                        qj.dx = -dx;
+                        qj.dy = -dy;
+                        qj.dvx = -q.dvx;
+                        qj.dvy = -q.dvy;
+                        const real c0_j = ctx.phases[P.phase[j]].c0;
+                        Acc aj;
+                        wall.apply(qj, aj, P.nx[i], P.ny[i], P.eps_z[i], vx_i, vy_i, c0_j,
+                                   0.01 * c0_j * c0_j / h);
+                        o_ax[j] += aj.ax;
+                        o_ay[j] += aj.ay;
+                        return;
+                    }
+                } else {
+                    if (!fluid_i && !fluid_j) // two dynamic wall particles
+                        return;
+                }
+                q.F = kernel.grad_factor(std::sqrt(r2));
+                const real m_j = P.m[j];
+                const real vdotg = q.F * vr; // v_ij . grad_i W_ij = v_ji . grad_j W_ji
+                real drho_j;
+                if constexpr (Continuity == ContinuityForm::density) {
+                    acc.drho += m_j * vdotg;
+                    drho_j = m_i * vdotg;
+                } else {
+                    acc.drho += rho_i * (m_j * q.inv_rho_j) * vdotg;
+                    drho_j = rho_j * (m_i * inv_rho_i) * vdotg;
+                }
+                // Momentum per unit masses: i gets m_j t, j gets -m_i t.
+                const PhaseConstants& ph_j = ctx.phases[P.phase[j]];
+                q.m_j = 1;
+                q.rho_i = rho_i;
+                q.rho_j = rho_j;
+                q.c_i = ph_i.c0;
+                q.c_j = ph_j.c0;
+                q.yi = y_i;
+                q.yj = s.y[j];
+                if constexpr (morris)
+                    q.nu_ij = 0.5 * (ph_i.nu + ph_j.nu);
+                const real pij = pr_i + s.p[j] * q.inv_rho_j * q.inv_rho_j;
+                Acc t;
+                t.ax = -pij * q.F * dx;
+                t.ay = -pij * q.F * dy;
+                if constexpr (morris && dynamic) {
+                    if (fluid_i && fluid_j) {
+                        visc.apply(q, t);
+                    } else {
+                        // Morris's no-slip across the wall line; (dx, dy) from the
+                        // wall particle to the fluid one. A free-slip wall: none.
+                        const std::size_t w = fluid_i ? j : i;
+                        if (!P.free_slip[w]) {
+                            const real beta = fluid_i ? no_slip_factor(P, j, dx, dy)
+                                                      : no_slip_factor(P, i, -dx, -dy);
+                            Pair qw = q;
+                            qw.dvx *= beta;
+                            qw.dvy *= beta;
+                            visc.apply(qw, t);
+                        }
+                    }
+                } else {
+                    visc.apply(q, t);
+                }
+                if constexpr (Sps) {
+                    const real sxx = out.txx[i] + out.txx[j];
+                    const real sxy = out.txy[i] + out.txy[j];
+                    const real syy = out.tyy[i] + out.tyy[j];
+                    t.ax += sxx * q.F * dx + sxy * q.F * dy;
+                    t.ay += sxy * q.F * dx + syy * q.F * dy;
+                }
+                if (fluid_i) {
+                    acc.ax += m_j * t.ax;
+                    acc.ay += m_j * t.ay;
+                }
+                if constexpr (Diffusion::active)
+                    if (fluid_i && fluid_j && P.phase[i] == P.phase[j])
+                        diff.apply_both(q, ph_i, m_i, m_j, inv_rho_i, acc.drho, drho_j);
+                o_drho[j] += drho_j;
+                if (fluid_j) {
+                    o_ax[j] -= m_i * t.ax;
+                    o_ay[j] -= m_i * t.ay;
+                }
+            });
+            o_ax[i] += acc.ax;
+            o_ay[i] += acc.ay;
+            o_drho[i] += acc.drho;
+            o_mu[i] = std::max(o_mu[i], max_mu);
+            o_nb[i] = static_cast<std::uint16_t>(std::min<unsigned>(o_nb[i] + count, 65535u));
+        };
+        // Particles stored in cell order (the first evaluation of a step, after the
+        // reorder) need no index indirection: a load less per candidate.
+        if (grid.identity())
+            grid.for_each_block_coloured(
+                [&](std::int64_t bx, std::int64_t by) SEDISPH_LAMBDA_INLINE {
+                    grid.template for_each_half_in_block<true>(bx, by, xs, ys, support, particle);
+                });
+        else
+            grid.for_each_block_coloured(
+                [&](std::int64_t bx, std::int64_t by) SEDISPH_LAMBDA_INLINE {
+                    grid.template for_each_half_in_block<false>(bx, by, xs, ys, support, particle);
+                });
+        // Gravity on fluid; wall particles keep their prescribed motion.
+        parallel_for_each(n, [&](std::size_t i) {
+            if (P.kind[i] == Kind::fluid) {
+                out.ax[i] += gravity.x;
+                out.ay[i] += gravity.y;
+            } else {
+                out.ax[i] = out.ay[i] = 0;
+            }
         });
     }
 

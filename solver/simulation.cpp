@@ -199,10 +199,7 @@ void Simulation::prepare_neighbours(const real* x, const real* y, bool reorder) 
     const std::size_t keep = grid_.inside();
     removed_ += n - keep;
     const auto order = grid_.sorted().subspan(0, keep);
-    bool identity = keep == n;
-    for (std::size_t k = 0; identity && k < keep; ++k)
-        identity = order[k] == k;
-    if (identity)
+    if (keep == n && grid_.identity())
         return;
     std::vector<std::uint32_t> ord(order.begin(), order.end());
     P_.permute(ord);

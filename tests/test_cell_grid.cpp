@@ -63,6 +63,85 @@ TEST_CASE("cell grid finds exactly the brute-force neighbours", "[grid]") {
     }
 }
 
+TEST_CASE("pair-once traversal sees every brute-force pair exactly once", "[grid]") {
+    // Random particles (with the three outside or NaN ones) in a domain of 27 x 13 cells of
+    // side radius: with blocks of 8 x 8 cells of side radius/reach, blocks are partly
+    // filled at the right and top edges.
+    const Vec2 lo{-0.1, 0.0}, hi{0.9, 0.5};
+    const real radius = 0.037;
+    const Cloud c = random_cloud(3000, 11, lo, hi);
+    const int reach = GENERATE(1, 2, 3);
+    CAPTURE(reach);
+    CellGrid grid(lo, hi, radius, reach);
+    grid.build(c.x, c.y);
+    std::vector<std::pair<std::size_t, std::size_t>> fast, slow;
+    std::vector<int> visits(c.x.size(), 0);
+    // One thread: the test's own bookkeeping is not thread-safe; the parallel order is
+    // checked by the 1-vs-2-thread tests of the solver.
+    tbb::task_arena arena(1);
+    arena.execute([&] {
+        grid.for_each_block_coloured([&](std::int64_t bx, std::int64_t by) {
+            grid.for_each_half_in_block(bx, by, c.x, c.y, radius, [&](std::size_t i, auto&& half) {
+                ++visits[i];
+                half([&](std::size_t j, real dx, real dy, real r2) {
+                    REQUIRE(dx == c.x[i] - c.x[j]);
+                    REQUIRE(dy == c.y[i] - c.y[j]);
+                    REQUIRE(r2 == dx * dx + dy * dy);
+                    fast.emplace_back(std::min(i, j), std::max(i, j));
+                });
+            });
+        });
+    });
+    for (std::size_t i = 0; i < 3000; ++i) {
+        REQUIRE(visits[i] == 1);
+        for (std::size_t j = i + 1; j < 3000; ++j) {
+            const real dx = c.x[i] - c.x[j], dy = c.y[i] - c.y[j];
+            if (dx * dx + dy * dy < radius * radius)
+                slow.emplace_back(i, j);
+        }
+    }
+    for (std::size_t i = 3000; i < c.x.size(); ++i)
+        REQUIRE(visits[i] == 0);
+    std::sort(fast.begin(), fast.end());
+    CHECK(std::adjacent_find(fast.begin(), fast.end()) == fast.end()); // no pair twice
+    CHECK(fast == slow);
+}
+
+TEST_CASE("blocks of one colour never write the same particle", "[grid]") {
+    // What makes the pair-once loop race-free: within a colour phase, the particles a
+    // block touches (its own and their half neighbours) belong to no other block.
+    const Vec2 lo{0, 0}, hi{2, 1};
+    const real radius = 0.02;
+    const Cloud c = random_cloud(20000, 5, lo, hi);
+    const int reach = GENERATE(1, 2, 3);
+    CAPTURE(reach);
+    CellGrid grid(lo, hi, radius, reach);
+    grid.build(c.x, c.y);
+    REQUIRE(grid.blocks_x() >= 6);
+    REQUIRE(grid.blocks_y() >= 4);
+    // writer[colour][particle]: the block that touched it in that colour, or -1.
+    std::vector<std::vector<std::int64_t>> writer(6, std::vector<std::int64_t>(c.x.size(), -1));
+    std::size_t conflicts = 0, touched = 0;
+    tbb::task_arena arena(1);
+    arena.execute([&] {
+        grid.for_each_block_coloured([&](std::int64_t bx, std::int64_t by) {
+            const std::int64_t colour = bx % 3 + 3 * (by % 2), id = by * grid.blocks_x() + bx;
+            auto touch = [&](std::size_t p) {
+                std::int64_t& w = writer[static_cast<std::size_t>(colour)][p];
+                conflicts += w != -1 && w != id;
+                w = id;
+                ++touched;
+            };
+            grid.for_each_half_in_block(bx, by, c.x, c.y, radius, [&](std::size_t i, auto&& half) {
+                touch(i);
+                half([&](std::size_t j, real, real, real) { touch(j); });
+            });
+        });
+    });
+    CHECK(touched > 100000);
+    CHECK(conflicts == 0);
+}
+
 TEST_CASE("periodic cell grid finds the brute-force neighbours across the period", "[grid]") {
     // A narrow domain: with reach 2 it has 5 to 7 cells across, so the search block wraps
     // at both ends and a wrong wrap would count a particle twice or miss it.

@@ -38,6 +38,8 @@ struct PhaseRheology {
 struct NoDensityDiffusion {
     static constexpr bool active = false;
     SEDISPH_INLINE void apply(const Pair&, Acc&, const PhaseConstants&) const {}
+    SEDISPH_INLINE void apply_both(const Pair&, const PhaseConstants&, real, real, real, real&,
+                                   real&) const {}
 };
 
 struct DensityDiffusionMolteni2009 {
@@ -48,6 +50,14 @@ struct DensityDiffusionMolteni2009 {
         const real psi = 2 * (q.rho_j - q.rho_i);
         // r_ji . grad_i W_ij = -F r^2 (>= 0)
         a.drho += delta_h * ph.c0 * psi * (-q.F * q.r2) * q.inv_r2e * q.m_j * q.inv_rho_j;
+    }
+
+    /// Both particles' terms of one pair (the pair-once loop): psi_ji = -psi_ij.
+    SEDISPH_INLINE void apply_both(const Pair& q, const PhaseConstants& ph, real m_i, real m_j,
+                                   real inv_rho_i, real& drho_i, real& drho_j) const {
+        const real c = delta_h * ph.c0 * 2 * (q.rho_j - q.rho_i) * (-q.F * q.r2) * q.inv_r2e;
+        drho_i += c * m_j * q.inv_rho_j;
+        drho_j -= c * m_i * inv_rho_i;
     }
 };
 
@@ -65,6 +75,20 @@ struct DensityDiffusionFourtakas2019 {
             ph.rho0 * k * x * (1 + 0.5 * (k - 1) * x * (1 + (k - 2) * x * (1.0 / 3)));
         const real psi = 2 * ((q.rho_j - q.rho_i) - drho_h);
         a.drho += delta_h * ph.c0 * psi * (-q.F * q.r2) * q.inv_r2e * q.m_j * q.inv_rho_j;
+    }
+
+    /// Both particles' terms of one pair (the pair-once loop). The hydrostatic part is
+    /// not odd in x: j's is the same series at -x, from its even and odd parts.
+    SEDISPH_INLINE void apply_both(const Pair& q, const PhaseConstants& ph, real m_i, real m_j,
+                                   real inv_rho_i, real& drho_i, real& drho_j) const {
+        const real x = ph.rho0 * g * (q.yi - q.yj) * ph.inv_B;
+        const real k = ph.inv_gamma, x2 = x * x;
+        const real even = 0.5 * k * (k - 1) * x2;
+        const real odd = k * x * (1 + (k - 1) * (k - 2) * x2 * (1.0 / 6));
+        const real c = delta_h * ph.c0 * 2 * (-q.F * q.r2) * q.inv_r2e;
+        const real d = q.rho_j - q.rho_i;
+        drho_i += c * (d - ph.rho0 * (even + odd)) * m_j * q.inv_rho_j;
+        drho_j += c * (-d - ph.rho0 * (even - odd)) * m_i * inv_rho_i;
     }
 };
 
