@@ -15,9 +15,11 @@
 // compile the loop without any of it.
 //
 // Two loops over the pairs, no atomics in either, each with a summation order fixed by
-// the cell grid (thread-independent): Newtonian scenes evaluate each pair once and
-// give j its share, in coloured blocks of cells (pair_once); rheology and two-phase
-// scenes gather (particle i sums over all its neighbours and writes its own slots).
+// the cell grid (thread-independent): pair_once evaluates each pair once and gives j its
+// share, in coloured blocks of cells (every scene but a periodic one); gather has
+// particle i sum over all its neighbours and write its own slots (periodic grids, and
+// the reference the tests compare pair_once with). The velocity-gradient pass of SPS
+// and rheology scenes is a gather.
 // Wall particles: `dynamic` walls take part as ordinary SPH neighbours (pressure from
 // their own density; velocity prescribed) and get a density rate from the fluid around
 // them; `repulsive` walls act only through RepulsiveWallMonaghanKos1999.
@@ -66,15 +68,18 @@ struct RatesLoop {
     static void run(const RateContext& ctx, const StateView& s, Rates& out) {
         if constexpr (Sps || NonNewtonian)
             velocity_gradient_pass(ctx, s, out);
-        if constexpr (Phys == LoopPhysics::newtonian) {
-            if (ctx.scene->pair_once && !ctx.grid->periodic_x()) {
-                pair_once(ctx, s, out);
-                return;
-            }
-        }
-        gather(ctx, s, out);
+        if (ctx.scene->pair_once && !ctx.grid->periodic_x())
+            pair_once(ctx, s, out);
+        else
+            gather(ctx, s, out);
     }
 
+    /// Pass 1: the SPH velocity gradient of each fluid particle,
+    ///   du_a/dx_b = sum_j (m_j/rho_j) (u_j - u_i)_a F r_ij,b,
+    /// (and, two-phase, the kernel sums of eq. 18 and of the effective pressure), then its
+    /// SPS stress and/or its effective viscosity (models/rheology.hpp). Pair-once like the
+    /// pair loop where that runs: the pair's tensor (u_j - u_i) (x) F r_ij is the same from
+    /// both sides, each side weighting it with the other's volume.
     static void velocity_gradient_pass(const RateContext& ctx, const StateView& s, Rates& out) {
         const Particles& P = *ctx.P;
         const CellGrid& grid = *ctx.grid;
@@ -85,23 +90,138 @@ struct RatesLoop {
         const std::span<const real> xs(s.x, n), ys(s.y, n);
         SpsSmagorinsky sps{sc.sps_cs, sc.sps_ci, sc.dx};
         [[maybe_unused]] const bool pore = !out.pore_pressure.empty();
-        {
-            // Pass 1: the SPH velocity gradient of each fluid particle,
-            //   du_a/dx_b = sum_j (m_j/rho_j) (u_j - u_i)_a F r_ij,b,
-            // then its SPS stress and/or its effective viscosity (models/rheology.hpp).
-            parallel_for_each_hot(n, [&](std::size_t i) SEDISPH_LAMBDA_INLINE {
-                if constexpr (Sps)
-                    out.txx[i] = out.txy[i] = out.tyy[i] = 0;
-                if (P.kind[i] != Kind::fluid) {
-                    if constexpr (NonNewtonian)
-                        out.eta[i] = out.strain_rate[i] = out.yield_stress[i] = 0;
-                    if constexpr (Multi)
-                        out.concentration[i] = 0;
-                    return;
+
+        // The outputs of particle i from its sums: g = (du/dx, du/dy, dv/dx, dv/dy),
+        // c = (w_solid, w_all, pe_sum, pe_w).
+        auto finish = [&](std::size_t i, const real* g,
+                          [[maybe_unused]] const real* c) SEDISPH_LAMBDA_INLINE {
+            if constexpr (Sps)
+                out.txx[i] = out.txy[i] = out.tyy[i] = 0;
+            if (P.kind[i] != Kind::fluid) {
+                if constexpr (NonNewtonian)
+                    out.eta[i] = out.strain_rate[i] = out.yield_stress[i] = 0;
+                if constexpr (Multi)
+                    out.concentration[i] = 0;
+                return;
+            }
+            const real dudx = g[0], dudy = g[1], dvdx = g[2], dvdy = g[3];
+            if constexpr (Multi)
+                out.concentration[i] = c[1] > 0 ? c[0] / c[1] : real(ctx.solid[P.phase[i]]);
+            if constexpr (Sps)
+                sps.stress_over_rho2(dudx, 0.5 * (dudy + dvdx), dvdy, s.rho[i], out.txx[i],
+                                     out.txy[i], out.tyy[i]);
+            if constexpr (NonNewtonian) {
+                const PhaseRheology& rh = ctx.rheology[P.phase[i]];
+                const real gd = strain_rate_magnitude(dudx, dudy, dvdx, dvdy);
+                out.strain_rate[i] = gd;
+                if (rh.non_newtonian) {
+                    real p_yield = s.p[i];
+                    if (rh.yield_pressure == YieldPressure::overburden)
+                        p_yield = out.overburden[i];
+                    else if (rh.yield_pressure == YieldPressure::effective) {
+                        if constexpr (Multi)
+                            p_yield = c[3] > 0 ? c[2] / c[3] : s.p[i] - out.pore_pressure[i];
+                        else
+                            p_yield = s.p[i] - out.pore_pressure[i];
+                    }
+                    const real tau_y = rh.yield.tau_y(p_yield);
+                    out.yield_stress[i] = tau_y;
+                    out.eta[i] = rh.hbp.eta(gd, tau_y);
+                    if (!out.rxx.empty()) { // rheology_form = "stress"
+                        const real dv = dudx + dvdy;
+                        const real f = out.eta[i] / (s.rho[i] * s.rho[i]);
+                        out.rxx[i] = f * (2 * dudx - dv);
+                        out.ryy[i] = f * (2 * dvdy - dv);
+                        out.rxy[i] = f * (dudy + dvdx);
+                    }
+                } else {
+                    out.yield_stress[i] = 0;
+                    out.eta[i] = s.rho[i] * ctx.phases[P.phase[i]].nu;
                 }
-                real dudx = 0, dudy = 0, dvdx = 0, dvdy = 0;
-                real w_solid = 0, w_all = 0; // eq. 18 sums over fluid j != i
-                real pe_sum = 0, pe_w = 0;   // kernel mean of p - p_pore over i's phase
+            }
+        };
+
+        if (sc.pair_once && !grid.periodic_x()) {
+            constexpr std::size_t S = Multi ? 8 : 4; // sums per particle
+            out.gradient_sums.assign(n * S, 0);
+            real* __restrict acc = out.gradient_sums.data();
+            for_each_pair_once(
+                grid, xs, ys, support, [&](std::size_t i, auto&& half) SEDISPH_LAMBDA_INLINE {
+                    const bool fluid_i = P.kind[i] == Kind::fluid;
+                    const real vol_i = P.m[i] / s.rho[i], vx_i = s.vx[i], vy_i = s.vy[i];
+                    [[maybe_unused]] const real pe_i = pore ? s.p[i] - out.pore_pressure[i] : 0;
+                    real g[4] = {0, 0, 0, 0};
+                    [[maybe_unused]] real c[4] = {0, 0, 0, 0};
+                    half([&](std::size_t j, real dx, real dy, real r2) SEDISPH_LAMBDA_INLINE {
+                        const bool fluid_j = P.kind[j] == Kind::fluid;
+                        real beta = 1;
+                        if (!fluid_i || !fluid_j) {
+                            // Fluid-wall: the no-slip extrapolation of the wall velocity (none
+                            // from a free-slip or repulsive wall), for the fluid side only.
+                            if constexpr (Boundary == BoundaryKind::repulsive) {
+                                return;
+                            } else {
+                                if (!fluid_i && !fluid_j)
+                                    return;
+                                const std::size_t w = fluid_i ? j : i;
+                                if (P.free_slip[w])
+                                    return;
+                                beta = fluid_i ? no_slip_factor(P, j, dx, dy)
+                                               : no_slip_factor(P, i, -dx, -dy);
+                            }
+                        }
+                        const real r = std::sqrt(r2);
+                        const real F = kernel.grad_factor(r);
+                        const real vol_j = P.m[j] / s.rho[j];
+                        const real du = beta * (s.vx[j] - vx_i), dv = beta * (s.vy[j] - vy_i);
+                        const real t0 = du * F * dx, t1 = du * F * dy, t2 = dv * F * dx,
+                                   t3 = dv * F * dy;
+                        real* aj = acc + j * S;
+                        if (fluid_i) {
+                            g[0] += vol_j * t0;
+                            g[1] += vol_j * t1;
+                            g[2] += vol_j * t2;
+                            g[3] += vol_j * t3;
+                        }
+                        if (fluid_j) {
+                            aj[0] += vol_i * t0;
+                            aj[1] += vol_i * t1;
+                            aj[2] += vol_i * t2;
+                            aj[3] += vol_i * t3;
+                        }
+                        if constexpr (Multi) {
+                            if (fluid_i && fluid_j) {
+                                const real w = kernel.value(r);
+                                c[1] += w;
+                                c[0] += ctx.solid[P.phase[j]] ? w : 0;
+                                aj[5] += w;
+                                aj[4] += ctx.solid[P.phase[i]] ? w : 0;
+                                if (pore && P.phase[j] == P.phase[i]) {
+                                    c[2] += w * vol_j * (s.p[j] - out.pore_pressure[j]);
+                                    c[3] += w * vol_j;
+                                    aj[6] += w * vol_i * pe_i;
+                                    aj[7] += w * vol_i;
+                                }
+                            }
+                        }
+                    });
+                    real* ai = acc + i * S;
+                    for (std::size_t k = 0; k < 4; ++k)
+                        ai[k] += g[k];
+                    if constexpr (Multi)
+                        for (std::size_t k = 0; k < 4; ++k)
+                            ai[4 + k] += c[k];
+                });
+            parallel_for_each(n, [&](std::size_t i) {
+                finish(i, acc + i * S, Multi ? acc + i * S + 4 : nullptr);
+            });
+            return;
+        }
+
+        parallel_for_each_hot(n, [&](std::size_t i) SEDISPH_LAMBDA_INLINE {
+            real g[4] = {0, 0, 0, 0};
+            real c[4] = {0, 0, 0, 0}; // eq. 18 over fluid j != i; effective-pressure mean
+            if (P.kind[i] == Kind::fluid)
                 grid.for_each_neighbor(
                     i, xs, ys, support,
                     [&](std::size_t j, real dx, real dy, real r2) SEDISPH_LAMBDA_INLINE {
@@ -110,10 +230,9 @@ struct RatesLoop {
                             if constexpr (Boundary == BoundaryKind::repulsive) {
                                 return;
                             } else {
-                                // The wall velocity the viscous term sees (pair
-                                // loop below): none from a free-slip wall, the
-                                // no-slip extrapolation otherwise, so that the
-                                // strain rate next to a wall is not
+                                // The wall velocity the viscous term sees (pair loop):
+                                // none from a free-slip wall, the no-slip extrapolation
+                                // otherwise, so that the strain rate next to a wall is not
                                 // underestimated.
                                 if (P.free_slip[j])
                                     return;
@@ -121,57 +240,43 @@ struct RatesLoop {
                             }
                         } else if constexpr (Multi) {
                             const real w = kernel.value(std::sqrt(r2));
-                            if (j != i) {
-                                w_all += w;
-                                w_solid += ctx.solid[P.phase[j]] ? w : 0;
-                            }
+                            c[1] += w;
+                            c[0] += ctx.solid[P.phase[j]] ? w : 0;
                             if (pore && P.phase[j] == P.phase[i]) {
                                 const real vw = w * P.m[j] / s.rho[j];
-                                pe_sum += vw * (s.p[j] - out.pore_pressure[j]);
-                                pe_w += vw;
+                                c[2] += vw * (s.p[j] - out.pore_pressure[j]);
+                                c[3] += vw;
                             }
                         }
                         const real F = kernel.grad_factor(std::sqrt(r2));
                         const real vol = P.m[j] / s.rho[j];
                         const real du = beta * (s.vx[j] - s.vx[i]);
                         const real dv = beta * (s.vy[j] - s.vy[i]);
-                        dudx += vol * du * F * dx;
-                        dudy += vol * du * F * dy;
-                        dvdx += vol * dv * F * dx;
-                        dvdy += vol * dv * F * dy;
+                        g[0] += vol * du * F * dx;
+                        g[1] += vol * du * F * dy;
+                        g[2] += vol * dv * F * dx;
+                        g[3] += vol * dv * F * dy;
                     });
-                if constexpr (Multi)
-                    out.concentration[i] =
-                        w_all > 0 ? w_solid / w_all : real(ctx.solid[P.phase[i]]);
-                if constexpr (Sps)
-                    sps.stress_over_rho2(dudx, 0.5 * (dudy + dvdx), dvdy, s.rho[i], out.txx[i],
-                                         out.txy[i], out.tyy[i]);
-                if constexpr (NonNewtonian) {
-                    const PhaseRheology& rh = ctx.rheology[P.phase[i]];
-                    const real gd = strain_rate_magnitude(dudx, dudy, dvdx, dvdy);
-                    out.strain_rate[i] = gd;
-                    if (rh.non_newtonian) {
-                        const real tau_y = rh.yield.tau_y(
-                            rh.yield_pressure == YieldPressure::overburden ? out.overburden[i]
-                            : rh.yield_pressure == YieldPressure::effective
-                                ? (pe_w > 0 ? pe_sum / pe_w : s.p[i] - out.pore_pressure[i])
-                                : s.p[i]);
-                        out.yield_stress[i] = tau_y;
-                        out.eta[i] = rh.hbp.eta(gd, tau_y);
-                        if (!out.rxx.empty()) { // rheology_form = "stress"
-                            const real dv = dudx + dvdy;
-                            const real f = out.eta[i] / (s.rho[i] * s.rho[i]);
-                            out.rxx[i] = f * (2 * dudx - dv);
-                            out.ryy[i] = f * (2 * dvdy - dv);
-                            out.rxy[i] = f * (dudy + dvdx);
-                        }
-                    } else {
-                        out.yield_stress[i] = 0;
-                        out.eta[i] = s.rho[i] * ctx.phases[P.phase[i]].nu;
-                    }
-                }
-            });
-        }
+            finish(i, g, c);
+        });
+    }
+
+    /// particle(i, half) over the coloured blocks (CellGrid::for_each_block_coloured),
+    /// without the index indirection when the particles are stored in cell order (the
+    /// first evaluation of every step, after the reorder): a load less per candidate.
+    template <class Particle>
+    static void for_each_pair_once(const CellGrid& grid, std::span<const real> xs,
+                                   std::span<const real> ys, real support, Particle&& particle) {
+        if (grid.identity())
+            grid.for_each_block_coloured(
+                [&](std::int64_t bx, std::int64_t by) SEDISPH_LAMBDA_INLINE {
+                    grid.template for_each_half_in_block<true>(bx, by, xs, ys, support, particle);
+                });
+        else
+            grid.for_each_block_coloured(
+                [&](std::int64_t bx, std::int64_t by) SEDISPH_LAMBDA_INLINE {
+                    grid.template for_each_half_in_block<false>(bx, by, xs, ys, support, particle);
+                });
     }
 
     /// The gather loop: particle i sums over all its neighbours and writes its own slots.
@@ -340,12 +445,13 @@ struct RatesLoop {
         });
     }
 
-    /// The pair-once loop (Newtonian scenes; not across a periodic boundary): each pair
+    /// The pair-once loop (not across a periodic boundary): each pair
     /// (i, j) within the support is evaluated once, by the particle that comes first in
     /// the half stencil (CellGrid::for_each_half_in_block). Its momentum terms are computed
     /// per unit masses, t_ij, and i gets m_j t_ij, j gets -m_i t_ij: every momentum term
-    /// of this loop (pressure, artificial or laminar viscosity with the no-slip factor,
-    /// SPS) is antisymmetric in i <-> j, so this is the gather's sum regrouped. The
+    /// of this loop (pressure with Grenier's interface term, artificial, laminar, mixture
+    /// or HBP viscosity with the no-slip factor, the stress form, SPS) is antisymmetric in
+    /// i <-> j, so this is the gather's sum regrouped. The
     /// continuity and diffusion terms get each side's own factors; a repulsive wall force
     /// acts on the fluid particle only. The two loops agree to round-off (tested), and
     /// half the pair work and half the distance tests are saved (docs/performance.md).
@@ -353,7 +459,6 @@ struct RatesLoop {
     /// same particle (no atomics) and every sum has a fixed order (bitwise identical
     /// results for any thread count).
     static void pair_once(const RateContext& ctx, const StateView& s, Rates& out) {
-        static_assert(Phys == LoopPhysics::newtonian);
         const Particles& P = *ctx.P;
         const CellGrid& grid = *ctx.grid;
         const SceneSpec& sc = *ctx.scene;
@@ -369,6 +474,10 @@ struct RatesLoop {
         Diffusion diff = make_diffusion(ctx);
         const RepulsiveWallMonaghanKos1999 wall{2 * h, ctx.wall_spacing, sc.repulsive_k,
                                                 ctx.inv_2g_hswl};
+        [[maybe_unused]] const bool harmonic = sc.viscosity_average == ViscosityAverage::harmonic;
+        [[maybe_unused]] const bool volume_pressure =
+            sc.pressure_gradient == PressureGradient::volume;
+        [[maybe_unused]] const bool stress_form = !out.rxx.empty();
 
         parallel_for_each(n, [&](std::size_t i) {
             out.ax[i] = out.ay[i] = out.drho[i] = out.max_mu[i] = 0;
@@ -466,13 +575,51 @@ struct RatesLoop {
                 q.c_j = ph_j.c0;
                 q.yi = y_i;
                 q.yj = s.y[j];
-                if constexpr (morris)
+                // The pressure term's coefficient (symmetric in i <-> j).
+                real pij;
+                [[maybe_unused]] bool cross = false; // two fluid particles of two phases
+                if constexpr (Multi) {
+                    const real pp = p_i + s.p[j], inv_rr = inv_rho_i * q.inv_rho_j;
+                    pij = volume_pressure ? pp * inv_rr : pr_i + s.p[j] * q.inv_rho_j * q.inv_rho_j;
+                    cross = fluid_i && fluid_j && P.phase[j] != P.phase[i];
+                    if (cross) // Grenier's R_ij (eq. 8)
+                        pij += ctx.interface_coef[P.phase[i] * ctx.nph + P.phase[j]] *
+                               std::abs(pp) * inv_rr;
+                } else {
+                    pij = pr_i + s.p[j] * q.inv_rho_j * q.inv_rho_j;
+                }
+                // The pair viscosity, as the gather loop forms it from either side.
+                if (Multi && cross) {
+                    // Owen mixture viscosity (eq. 17) with the pair's mean concentration.
+                    const real c_ij = 0.5 * (out.concentration[i] + out.concentration[j]);
+                    q.nu_ij = ctx.nu_carrier /
+                              (1 + c_ij * ctx.owen_ratio[P.phase[i] * ctx.nph + P.phase[j]]);
+                } else if constexpr (NonNewtonian) {
+                    // Eq. 16; with a wall, the fluid particle's own viscosity.
+                    const real eta_ij = !fluid_j   ? out.eta[i]
+                                        : !fluid_i ? out.eta[j]
+                                        : harmonic ? harmonic_mean(out.eta[i], out.eta[j])
+                                                   : 0.5 * (out.eta[i] + out.eta[j]);
+                    q.nu_ij = 2 * eta_ij * q.inv_rho_sum;
+                } else if constexpr (morris) {
                     q.nu_ij = 0.5 * (ph_i.nu + ph_j.nu);
-                const real pij = pr_i + s.p[j] * q.inv_rho_j * q.inv_rho_j;
+                }
                 Acc t;
                 t.ax = -pij * q.F * dx;
                 t.ay = -pij * q.F * dy;
-                if constexpr (morris && dynamic) {
+                // rheology_form = "stress" between two particles of one non-Newtonian
+                // phase: (tau_i/rho_i^2 + tau_j/rho_j^2) . grad W instead of Morris.
+                bool stress_pair = false;
+                if constexpr (NonNewtonian)
+                    stress_pair = stress_form && fluid_i && fluid_j && P.phase[j] == P.phase[i] &&
+                                  ctx.rheology[P.phase[i]].non_newtonian;
+                if (stress_pair) {
+                    const real sxx = out.rxx[i] + out.rxx[j];
+                    const real sxy = out.rxy[i] + out.rxy[j];
+                    const real syy = out.ryy[i] + out.ryy[j];
+                    t.ax += sxx * q.F * dx + sxy * q.F * dy;
+                    t.ay += sxy * q.F * dx + syy * q.F * dy;
+                } else if constexpr (morris && dynamic) {
                     if (fluid_i && fluid_j) {
                         visc.apply(q, t);
                     } else {
@@ -517,18 +664,7 @@ struct RatesLoop {
             o_mu[i] = std::max(o_mu[i], max_mu);
             o_nb[i] = static_cast<std::uint16_t>(std::min<unsigned>(o_nb[i] + count, 65535u));
         };
-        // Particles stored in cell order (the first evaluation of a step, after the
-        // reorder) need no index indirection: a load less per candidate.
-        if (grid.identity())
-            grid.for_each_block_coloured(
-                [&](std::int64_t bx, std::int64_t by) SEDISPH_LAMBDA_INLINE {
-                    grid.template for_each_half_in_block<true>(bx, by, xs, ys, support, particle);
-                });
-        else
-            grid.for_each_block_coloured(
-                [&](std::int64_t bx, std::int64_t by) SEDISPH_LAMBDA_INLINE {
-                    grid.template for_each_half_in_block<false>(bx, by, xs, ys, support, particle);
-                });
+        for_each_pair_once(grid, xs, ys, support, particle);
         // Gravity on fluid; wall particles keep their prescribed motion.
         parallel_for_each(n, [&](std::size_t i) {
             if (P.kind[i] == Kind::fluid) {

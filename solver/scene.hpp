@@ -122,9 +122,10 @@ struct SceneSpec {
     // phases (multiphase()).
     PressureGradient pressure_gradient = PressureGradient::symmetric; // reader: volume if 2 phases
     real interface_k = 0.05; // Grenier et al. (2009) K of R_ij (eq. 8) [-]
-    // Newtonian scenes evaluate each pair once and give j its share (solver/rates.hpp);
-    // false: the gather loop, each pair twice. Not a scene key: the two agree to round-off
-    // and the gather stays for the tests and benchmarks that compare them.
+    // Each pair evaluated once, j given its share (solver/rates.hpp; not across a
+    // periodic boundary); false: the gather loop, each pair twice. Not a scene key: the
+    // two agree to round-off, and the gather stays for the tests and benchmarks that
+    // compare them.
     bool pair_once = true;
 
     // [boundary]

@@ -317,7 +317,7 @@ real Simulation::stable_dt(DtLimit& limit) const {
 }
 
 void Simulation::release_step_scratch() {
-    for (auto* a : {&xh_, &yh_, &vxh_, &vyh_, &rhoh_, &ph_})
+    for (auto* a : {&xh_, &yh_, &vxh_, &vyh_, &rhoh_, &ph_, &rates_.gradient_sums})
         std::vector<real>().swap(*a);
 }
 

@@ -70,6 +70,9 @@ struct Rates {
     // Two-phase: the local solid concentration C (eq. 18) of each particle, and the
     // pore-water pressure rho_f |g| (surface - y) [Pa] for yield_pressure = "effective".
     std::vector<real> concentration, pore_pressure;
+    // Pair-once velocity-gradient pass (SPS and rheology scenes): the per-particle sums,
+    // 4 per particle (8 with two phases), interleaved.
+    std::vector<real> gradient_sums;
     void resize(std::size_t n);
 };
 
