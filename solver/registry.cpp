@@ -1,18 +1,15 @@
 // Scene enums -> one compiled RatesLoop instantiation. Each choice is turned into a type
-// by exactly one `with_*` function below; adding a model means adding it to its table in
-// registry.hpp and one branch here.
-#include "registry.hpp"
-
-#include "rates.hpp"
-
-#include <stdexcept>
+// by exactly one `with_*` function: the kernel and boundary type here, the others in
+// registry_impl.hpp; adding a model means adding it to its table in registry.hpp and one
+// branch in its `with_*` function.
+#include "registry_impl.hpp"
 
 namespace sedisph {
 
 namespace {
 
-template <class T> struct Tag { using type = T; };
-template <auto V> struct Value { static constexpr auto value = V; };
+using registry_detail::Tag;
+using registry_detail::Value;
 
 template <class F> auto with_kernel(KernelKind k, F&& f) {
     switch (k) {
@@ -24,82 +21,19 @@ template <class F> auto with_kernel(KernelKind k, F&& f) {
     return f(Tag<WendlandC2>{});
 }
 
-/// Viscosity choice -> (pair model, SPS on/off).
-template <class F> auto with_viscosity(ViscosityKind v, F&& f) {
-    switch (v) {
-    case ViscosityKind::none:
-        return f(Tag<NoViscosity>{}, Value<false>{});
-    case ViscosityKind::laminar:
-        return f(Tag<ViscosityMorris1997>{}, Value<false>{});
-    case ViscosityKind::laminar_sps:
-        return f(Tag<ViscosityMorris1997>{}, Value<true>{});
-    case ViscosityKind::artificial:
-        break;
-    }
-    return f(Tag<ArtificialViscosityMonaghan1992>{}, Value<false>{});
-}
-
-template <class F> auto with_diffusion(DensityDiffusionKind d, F&& f) {
-    switch (d) {
-    case DensityDiffusionKind::none:
-        return f(Tag<NoDensityDiffusion>{});
-    case DensityDiffusionKind::molteni_colagrossi2009:
-        return f(Tag<DensityDiffusionMolteni2009>{});
-    case DensityDiffusionKind::fourtakas2019:
-        break;
-    }
-    return f(Tag<DensityDiffusionFourtakas2019>{});
-}
-
 template <class F> auto with_boundary(BoundaryKind b, F&& f) {
     if (b == BoundaryKind::repulsive)
         return f(Value<BoundaryKind::repulsive>{});
     return f(Value<BoundaryKind::dynamic>{});
 }
 
-template <class F> auto with_continuity(ContinuityForm c, F&& f) {
-    if (c == ContinuityForm::volume)
-        return f(Value<ContinuityForm::volume>{});
-    return f(Value<ContinuityForm::density>{});
-}
-
-/// Rheology and phases: a scene with a non-Newtonian phase gets the variant of the loop
-/// that computes effective viscosities; a two-phase scene the variant that adds the
-/// interface terms. Both act through the Morris laminar term and the two-phase one
-/// needs the volume continuity form, so the variants exist only with those (the reader
-/// enforces it with a message naming the key; this is the solver's own guard).
-template <class K, class V, bool Sps, class D, BoundaryKind B, ContinuityForm C>
-RatesFunction pick_physics(bool non_newtonian, bool multiphase) {
-    if constexpr (std::is_same_v<V, ViscosityMorris1997>) {
-        if constexpr (C == ContinuityForm::volume)
-            if (multiphase)
-                return &RatesLoop<K, V, Sps, D, B, C, LoopPhysics::multiphase>::run;
-        if (multiphase)
-            throw std::invalid_argument("a two-phase scene needs continuity = \"volume\"");
-        if (non_newtonian)
-            return &RatesLoop<K, V, Sps, D, B, C, LoopPhysics::rheology>::run;
-    } else if (non_newtonian || multiphase) {
-        throw std::invalid_argument(
-            "rheology and two-phase scenes need viscosity = \"laminar\" or \"laminar_sps\"");
-    }
-    return &RatesLoop<K, V, Sps, D, B, C, LoopPhysics::newtonian>::run;
-}
-
 } // namespace
 
 RatesFunction make_rates_function(const SceneSpec& s) {
-    const bool nn = s.non_newtonian(), mp = s.multiphase();
     return with_kernel(s.kernel, [&](auto k) {
-        return with_viscosity(s.viscosity, [&](auto v, auto sps) {
-            return with_diffusion(s.density_diffusion, [&](auto d) {
-                return with_boundary(s.boundary, [&](auto b) {
-                    return with_continuity(s.continuity, [&](auto c) -> RatesFunction {
-                        return pick_physics<typename decltype(k)::type, typename decltype(v)::type,
-                                            decltype(sps)::value, typename decltype(d)::type,
-                                            decltype(b)::value, decltype(c)::value>(nn, mp);
-                    });
-                });
-            });
+        return with_boundary(s.boundary, [&](auto b) {
+            return registry_detail::rates_function_for<typename decltype(k)::type,
+                                                       decltype(b)::value>(s);
         });
     });
 }

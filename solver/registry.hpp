@@ -3,8 +3,8 @@
 // Each table lists the valid names of one model kind, in the order `--help` and error
 // messages show them, with a one-line description. The reader (io/scene_reader) parses
 // names through these tables only, so an unknown name is answered with this list.
-// `make_solver` (registry.cpp) turns the chosen enums into one compiled combination
-// of model types.
+// `make_rates_function` (registry.cpp, registry_impl.hpp) turns the chosen enums into one compiled
+// combination of model types.
 #pragma once
 
 #include "scene.hpp"
