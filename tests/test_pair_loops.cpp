@@ -9,18 +9,35 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <random>
 
 using namespace sedisph;
 namespace fs = std::filesystem;
 
 namespace {
-/// Runs `scene` to t_end with the pair-once loop, then evaluates the rates of that state
-/// with both loops and requires them to agree. Returns the number of fluid particles.
-std::size_t compare_loops(const io::LoadedScene& scene, real t_end) {
+/// Runs `scene` to t_end with the pair-once loop, stirs the fluid (random velocities of
+/// up to +-u/2 and densities and pressures of +-0.05 %, fixed seed, so that every pair
+/// term is far from zero without a long and, under the sanitizer, slow run), then
+/// evaluates the rates of that state with both loops and requires them to agree.
+/// Returns the number of fluid particles.
+std::size_t compare_loops(const io::LoadedScene& scene, real t_end, real u) {
     REQUIRE(scene.spec.pair_once);
     Simulation once(scene.spec);
     while (once.time() < t_end - 1e-12)
         once.step(t_end - once.time());
+    {
+        Particles& S = once.state();
+        std::mt19937_64 gen(12345);
+        std::uniform_real_distribution<real> r(-0.5, 0.5);
+        for (std::size_t i = 0; i < S.size(); ++i) {
+            if (S.kind[i] != Kind::fluid)
+                continue;
+            S.vx[i] += u * r(gen);
+            S.vy[i] += u * r(gen);
+            S.rho[i] *= 1 + 1e-3 * r(gen);
+            S.p[i] += 1e-3 * r(gen) * std::abs(S.p[i]);
+        }
+    }
     SceneSpec gather_spec = scene.spec;
     gather_spec.pair_once = false;
     Simulation gather(gather_spec);
@@ -85,9 +102,8 @@ io::LoadedScene load(const std::string& relative, const std::vector<std::string>
 
 TEST_CASE("pair-once and gather loops give the same rates", "[operators][pair_once]") {
     // Martin & Moyce's column at a/20 (800 fluid + 879 wall particles,
-    // tests/scenes/pair_loops_dambreak.toml) 0.06 s after release: the front is running
-    // along the floor, so velocities, pressures, wall contacts and the free surface all
-    // enter the sums.
+    // tests/scenes/pair_loops_dambreak.toml) 0.01 s after release, stirred: velocities,
+    // pressures, wall contacts and the free surface all enter the sums.
     const std::vector<std::string> variant = GENERATE(
         std::vector<std::string>{},
         std::vector<std::string>{"physics.viscosity=\"laminar_sps\"",
@@ -100,30 +116,32 @@ TEST_CASE("pair-once and gather loops give the same rates", "[operators][pair_on
         std::vector<std::string>{"physics.viscosity=\"laminar\"", "wall[0].free_slip=true"});
     CAPTURE(variant);
     const io::LoadedScene scene = load("tests/scenes/pair_loops_dambreak.toml", variant);
-    CHECK(compare_loops(scene, 0.06) == 800);
+    CHECK(compare_loops(scene, 0.01, 0.5) == 800);
 }
 
 TEST_CASE("pair-once and gather loops agree for rheology and two phases",
           "[operators][pair_once]") {
-    SECTION("granular collapse, l0/20, 0.05 s: HBP with Mohr-Coulomb, the gate lifting") {
+    SECTION("granular collapse, l0/20, 0.01 s: HBP with Mohr-Coulomb, the gate lifting") {
         const std::vector<std::string> variant =
             GENERATE(std::vector<std::string>{},
                      std::vector<std::string>{"physics.rheology_form=\"stress\"",
                                               "physics.viscosity_average=\"arithmetic\""});
         CAPTURE(variant);
-        std::vector<std::string> sets = {"discretisation.dx=0.00265", "time.end=0.05"};
+        std::vector<std::string> sets = {"discretisation.dx=0.00265", "time.end=0.01",
+                                         "time.output_interval=0.01"};
         sets.insert(sets.end(), variant.begin(), variant.end());
-        CHECK(compare_loops(load("cases/granular_collapse_lajeunesse/scene.toml", sets), 0.05) >
-              200);
+        CHECK(compare_loops(load("cases/granular_collapse_lajeunesse/scene.toml", sets), 0.01,
+                            0.05) > 200);
     }
-    SECTION("submerged landslide, dx = 0.04 m, 0.2 s: water and HBP sediment") {
+    SECTION("submerged landslide, dx = 0.04 m, 0.01 s: water and HBP sediment") {
         const std::vector<std::string> variant =
             GENERATE(std::vector<std::string>{},
                      std::vector<std::string>{"physics.pressure_gradient=\"symmetric\""});
         CAPTURE(variant);
-        std::vector<std::string> sets = {"discretisation.dx=0.04", "time.end=0.2"};
+        std::vector<std::string> sets = {"discretisation.dx=0.04", "time.end=0.01",
+                                         "time.output_interval=0.01"};
         sets.insert(sets.end(), variant.begin(), variant.end());
-        CHECK(compare_loops(load("cases/submerged_landslide_heinrich/scene.toml", sets), 0.2) >
-              2000);
+        CHECK(compare_loops(load("cases/submerged_landslide_heinrich/scene.toml", sets), 0.01,
+                            0.2) > 2000);
     }
 }
