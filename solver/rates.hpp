@@ -19,7 +19,10 @@
 // share, in coloured blocks of cells (every scene but a periodic one); gather has
 // particle i sum over all its neighbours and write its own slots (periodic grids, and
 // the reference the tests compare pair_once with). The velocity-gradient pass of SPS
-// and rheology scenes is a gather.
+// and rheology scenes has the same two forms. Both loops take the pair's momentum terms
+// from one function (pair_momentum), so the physics is written once. The continuity form
+// is a runtime choice inside the loop (one predictable branch), the other models are
+// template parameters.
 // Wall particles: `dynamic` walls take part as ordinary SPH neighbours (pressure from
 // their own density; velocity prescribed) and get a density rate from the fluid around
 // them; `repulsive` walls act only through RepulsiveWallMonaghanKos1999.
@@ -56,14 +59,14 @@ SEDISPH_INLINE real no_slip_factor(const Particles& P, std::size_t j, real dx, r
 }
 
 template <Kernel K, class Viscosity, bool Sps, class Diffusion, BoundaryKind Boundary,
-          ContinuityForm Continuity, LoopPhysics Phys>
+          LoopPhysics Phys>
 struct RatesLoop {
     static constexpr bool NonNewtonian = Phys != LoopPhysics::newtonian; // eta per particle
     static constexpr bool Multi = Phys == LoopPhysics::multiphase;
     static_assert(!NonNewtonian || std::is_same_v<Viscosity, ViscosityMorris1997>,
                   "a non-Newtonian rheology acts through the Morris laminar term");
-    static_assert(!Multi || Continuity == ContinuityForm::volume,
-                  "across a density jump only the volume continuity form (eq. 6) holds");
+    static constexpr bool Morris = std::is_same_v<Viscosity, ViscosityMorris1997>;
+    static constexpr bool Dynamic = Boundary == BoundaryKind::dynamic;
 
     static void run(const RateContext& ctx, const StateView& s, Rates& out) {
         if constexpr (Sps || NonNewtonian)
@@ -218,7 +221,8 @@ struct RatesLoop {
             return;
         }
 
-        parallel_for_each_hot(n, [&](std::size_t i) SEDISPH_LAMBDA_INLINE {
+        // The gather form (periodic grids): one instruction set, like the gather loop.
+        parallel_for_each(n, [&](std::size_t i) SEDISPH_LAMBDA_INLINE {
             real g[4] = {0, 0, 0, 0};
             real c[4] = {0, 0, 0, 0}; // eq. 18 over fluid j != i; effective-pressure mean
             if (P.kind[i] == Kind::fluid)
@@ -279,6 +283,107 @@ struct RatesLoop {
                 });
     }
 
+    /// What the pair momentum term reads besides the pair itself (one per loop).
+    struct MomentumTerms {
+        const RateContext& ctx;
+        const StateView& s;
+        const Rates& out;
+        Viscosity visc;
+        bool harmonic;        // eq. 16 by harmonic (else arithmetic) mean
+        bool volume_pressure; // two-phase: the volume pressure form
+        bool stress_form;     // rheology_form = "stress"
+    };
+
+    /// The momentum terms of the pair (i, j) per unit masses, t_ij: particle i gets
+    /// m_j t_ij and j gets -m_i t_ij, since every term is antisymmetric in i <-> j
+    /// (pressure with Grenier's interface term, artificial, laminar, mixture or HBP
+    /// viscosity with the no-slip factor, the stress form, SPS). At least one of i, j is
+    /// fluid, the other may be a dynamic wall particle; q carries the pair with m_j = 1,
+    /// (dx, dy) = x_i - x_j. Both loops (gather, pair_once) call this one function.
+    [[gnu::always_inline]] static inline Acc pair_momentum(const MomentumTerms& m, Pair& q,
+                                                           std::size_t i, std::size_t j,
+                                                           bool fluid_i, bool fluid_j,
+                                                           [[maybe_unused]] real p_i, real pr_i,
+                                                           [[maybe_unused]] real inv_rho_i) {
+        const RateContext& ctx = m.ctx;
+        const Particles& P = *ctx.P;
+        const StateView& s = m.s;
+        [[maybe_unused]] const Rates& out = m.out;
+        const real dx = q.dx, dy = q.dy;
+        // The pressure term's coefficient (symmetric in i <-> j).
+        real pij;
+        [[maybe_unused]] bool cross = false; // two fluid particles of two phases
+        if constexpr (Multi) {
+            const real pp = p_i + s.p[j], inv_rr = inv_rho_i * q.inv_rho_j;
+            pij = m.volume_pressure ? pp * inv_rr : pr_i + s.p[j] * q.inv_rho_j * q.inv_rho_j;
+            cross = fluid_i && fluid_j && P.phase[j] != P.phase[i];
+            if (cross) // Grenier's R_ij (eq. 8)
+                pij +=
+                    ctx.interface_coef[P.phase[i] * ctx.nph + P.phase[j]] * std::abs(pp) * inv_rr;
+        } else {
+            pij = pr_i + s.p[j] * q.inv_rho_j * q.inv_rho_j;
+        }
+        // The pair viscosity.
+        if (Multi && cross) {
+            // Owen mixture viscosity (eq. 17) with the pair's mean concentration.
+            const real c_ij = 0.5 * (out.concentration[i] + out.concentration[j]);
+            q.nu_ij =
+                ctx.nu_carrier / (1 + c_ij * ctx.owen_ratio[P.phase[i] * ctx.nph + P.phase[j]]);
+        } else if constexpr (NonNewtonian) {
+            // Eq. 16; with a wall, the fluid particle's own viscosity.
+            const real eta_ij = !fluid_j     ? out.eta[i]
+                                : !fluid_i   ? out.eta[j]
+                                : m.harmonic ? harmonic_mean(out.eta[i], out.eta[j])
+                                             : 0.5 * (out.eta[i] + out.eta[j]);
+            q.nu_ij = 2 * eta_ij * q.inv_rho_sum;
+        } else if constexpr (Morris) {
+            q.nu_ij = 0.5 * (ctx.phases[P.phase[i]].nu + ctx.phases[P.phase[j]].nu);
+        }
+        Acc t;
+        t.ax = -pij * q.F * dx;
+        t.ay = -pij * q.F * dy;
+        // rheology_form = "stress" between two particles of one non-Newtonian phase:
+        // (tau_i/rho_i^2 + tau_j/rho_j^2) . grad W instead of the Morris term; walls and
+        // other pairs keep the Morris term.
+        bool stress_pair = false;
+        if constexpr (NonNewtonian)
+            stress_pair = m.stress_form && fluid_i && fluid_j && P.phase[j] == P.phase[i] &&
+                          ctx.rheology[P.phase[i]].non_newtonian;
+        if (stress_pair) {
+            const real sxx = out.rxx[i] + out.rxx[j];
+            const real sxy = out.rxy[i] + out.rxy[j];
+            const real syy = out.ryy[i] + out.ryy[j];
+            t.ax += sxx * q.F * dx + sxy * q.F * dy;
+            t.ay += sxy * q.F * dx + syy * q.F * dy;
+        } else if constexpr (Morris && Dynamic) {
+            if (fluid_i && fluid_j) {
+                m.visc.apply(q, t);
+            } else {
+                // Morris's no-slip across the wall line; (dx, dy) from the wall particle to
+                // the fluid one. A free-slip wall exerts no viscous stress.
+                const std::size_t w = fluid_i ? j : i;
+                if (!P.free_slip[w]) {
+                    const real beta =
+                        fluid_i ? no_slip_factor(P, j, dx, dy) : no_slip_factor(P, i, -dx, -dy);
+                    Pair qw = q;
+                    qw.dvx *= beta;
+                    qw.dvy *= beta;
+                    m.visc.apply(qw, t);
+                }
+            }
+        } else {
+            m.visc.apply(q, t);
+        }
+        if constexpr (Sps) {
+            const real sxx = out.txx[i] + out.txx[j];
+            const real sxy = out.txy[i] + out.txy[j];
+            const real syy = out.tyy[i] + out.tyy[j];
+            t.ax += sxx * q.F * dx + sxy * q.F * dy;
+            t.ay += sxy * q.F * dx + syy * q.F * dy;
+        }
+        return t;
+    }
+
     /// The gather loop: particle i sums over all its neighbours and writes its own slots.
     static void gather(const RateContext& ctx, const StateView& s, Rates& out) {
         const Particles& P = *ctx.P;
@@ -290,19 +395,20 @@ struct RatesLoop {
         const std::span<const real> xs(s.x, n), ys(s.y, n);
         const Vec2 gravity = sc.gravity;
 
-        Viscosity visc = make_viscosity(ctx);
+        const MomentumTerms terms = make_terms(ctx, s, out);
         Diffusion diff = make_diffusion(ctx);
         const RepulsiveWallMonaghanKos1999 wall{2 * h, ctx.wall_spacing, sc.repulsive_k,
                                                 ctx.inv_2g_hswl};
-        const bool harmonic = sc.viscosity_average == ViscosityAverage::harmonic;
-        [[maybe_unused]] const bool volume_pressure =
-            sc.pressure_gradient == PressureGradient::volume;
+        const bool volume_continuity = Multi || sc.continuity == ContinuityForm::volume;
 
-        const bool dynamic = Boundary == BoundaryKind::dynamic;
+        const bool dynamic = Dynamic;
         const auto sorted = grid.sorted();
         const std::size_t n_inside = grid.inside();
-        // Loop in cell order, for locality; each i still writes only its own slot.
-        parallel_for_each_hot(n, [&](std::size_t k) SEDISPH_LAMBDA_INLINE {
+        // Loop in cell order, for locality; each i still writes only its own slot. Not
+        // compiled per instruction set (parallel_for_each, not _hot): the gather runs
+        // only on periodic grids (and as the tests' reference), and the clones would
+        // add a third of the registry's build time.
+        parallel_for_each(n, [&](std::size_t k) SEDISPH_LAMBDA_INLINE {
             const std::size_t i = sorted[k];
             out.max_mu[i] = 0;
             out.neighbours[i] = 0;
@@ -356,81 +462,21 @@ struct RatesLoop {
                 q.rho_i = rho_i;
                 q.rho_j = rho_j;
                 const real vdotg = q.F * vr; // v_ij . grad_i W_ij
-                if constexpr (Continuity == ContinuityForm::density)
-                    acc.drho += q.m_j * vdotg;
-                else
+                if (volume_continuity)
                     acc.drho += rho_i * (q.m_j * q.inv_rho_j) * vdotg;
+                else
+                    acc.drho += q.m_j * vdotg;
                 if (!fluid_i)
                     return;
-                const PhaseConstants& ph_j = ctx.phases[P.phase[j]];
-                real pij;
-                bool cross = false; // a pair of two different phases
-                if constexpr (Multi) {
-                    const real pp = p_i + s.p[j], inv_rr = inv_rho_i * q.inv_rho_j;
-                    pij = volume_pressure ? pp * inv_rr : pr_i + s.p[j] * q.inv_rho_j * q.inv_rho_j;
-                    cross = !wall_j && P.phase[j] != P.phase[i];
-                    if (cross) // Grenier's R_ij (eq. 8)
-                        pij += ctx.interface_coef[P.phase[i] * ctx.nph + P.phase[j]] *
-                               std::abs(pp) * inv_rr;
-                } else {
-                    pij = pr_i + s.p[j] * q.inv_rho_j * q.inv_rho_j;
-                }
-                acc.ax -= q.m_j * pij * q.F * dx;
-                acc.ay -= q.m_j * pij * q.F * dy;
                 q.c_i = ph_i.c0;
-                q.c_j = ph_j.c0;
-                if (Multi && cross) {
-                    // Owen mixture viscosity (eq. 17) with the pair's mean concentration.
-                    const real c_ij = 0.5 * (out.concentration[i] + out.concentration[j]);
-                    q.nu_ij = ctx.nu_carrier /
-                              (1 + c_ij * ctx.owen_ratio[P.phase[i] * ctx.nph + P.phase[j]]);
-                } else if constexpr (NonNewtonian) {
-                    // Pair viscosity (eq. 16); a wall takes the fluid particle's.
-                    const real eta_i = out.eta[i], eta_j = wall_j ? eta_i : out.eta[j];
-                    const real eta_ij =
-                        harmonic ? harmonic_mean(eta_i, eta_j) : 0.5 * (eta_i + eta_j);
-                    q.nu_ij = 2 * eta_ij * q.inv_rho_sum;
-                } else if constexpr (std::is_same_v<Viscosity, ViscosityMorris1997>) {
-                    q.nu_ij = 0.5 * (ph_i.nu + ph_j.nu);
-                }
+                q.c_j = ctx.phases[P.phase[j]].c0;
                 q.yi = y_i;
                 q.yj = s.y[j];
-                // rheology_form = "stress": two particles of one non-Newtonian phase
-                // exchange m_j (tau_i/rho_i^2 + tau_j/rho_j^2) grad W instead of the Morris
-                // term; walls and other pairs keep the Morris term (no-slip above).
-                bool stress_pair = false;
-                if constexpr (NonNewtonian)
-                    stress_pair = !out.rxx.empty() && !wall_j && P.phase[j] == P.phase[i] &&
-                                  ctx.rheology[P.phase[i]].non_newtonian;
-                if (stress_pair) {
-                    const real sxx = out.rxx[i] + out.rxx[j];
-                    const real sxy = out.rxy[i] + out.rxy[j];
-                    const real syy = out.ryy[i] + out.ryy[j];
-                    acc.ax += q.m_j * (sxx * q.F * dx + sxy * q.F * dy);
-                    acc.ay += q.m_j * (sxy * q.F * dx + syy * q.F * dy);
-                } else if constexpr (std::is_same_v<Viscosity, ViscosityMorris1997> &&
-                                     Boundary == BoundaryKind::dynamic) {
-                    if (wall_j && P.free_slip[j]) {
-                        // A free-slip wall exerts no viscous stress.
-                    } else if (wall_j) {
-                        const real beta = no_slip_factor(P, j, dx, dy); // Morris's no-slip
-                        Pair qw = q;
-                        qw.dvx *= beta;
-                        qw.dvy *= beta;
-                        visc.apply(qw, acc);
-                    } else {
-                        visc.apply(q, acc);
-                    }
-                } else {
-                    visc.apply(q, acc);
-                }
-                if constexpr (Sps) {
-                    const real sxx = out.txx[i] + out.txx[j];
-                    const real sxy = out.txy[i] + out.txy[j];
-                    const real syy = out.tyy[i] + out.tyy[j];
-                    acc.ax += q.m_j * (sxx * q.F * dx + sxy * q.F * dy);
-                    acc.ay += q.m_j * (sxy * q.F * dx + syy * q.F * dy);
-                }
+                q.m_j = 1;
+                const Acc t = pair_momentum(terms, q, i, j, true, !wall_j, p_i, pr_i, inv_rho_i);
+                q.m_j = P.m[j];
+                acc.ax += q.m_j * t.ax;
+                acc.ay += q.m_j * t.ay;
                 if constexpr (Diffusion::active)
                     if (!wall_j && P.phase[i] == P.phase[j])
                         diff.apply(q, acc, ph_i);
@@ -467,17 +513,15 @@ struct RatesLoop {
         const real h = ctx.h, eta2 = ctx.eta2, support = ctx.support;
         const std::span<const real> xs(s.x, n), ys(s.y, n);
         const Vec2 gravity = sc.gravity;
-        constexpr bool dynamic = Boundary == BoundaryKind::dynamic;
-        constexpr bool morris = std::is_same_v<Viscosity, ViscosityMorris1997>;
+        constexpr bool dynamic = Dynamic;
 
-        Viscosity visc = make_viscosity(ctx);
+        const MomentumTerms terms = make_terms(ctx, s, out);
         Diffusion diff = make_diffusion(ctx);
         const RepulsiveWallMonaghanKos1999 wall{2 * h, ctx.wall_spacing, sc.repulsive_k,
                                                 ctx.inv_2g_hswl};
-        [[maybe_unused]] const bool harmonic = sc.viscosity_average == ViscosityAverage::harmonic;
-        [[maybe_unused]] const bool volume_pressure =
-            sc.pressure_gradient == PressureGradient::volume;
-        [[maybe_unused]] const bool stress_form = !out.rxx.empty();
+        // A runtime choice, not a template parameter: one predictable branch per pair
+        // (measured: no cost) against twice the registry's instantiations.
+        const bool volume_continuity = Multi || sc.continuity == ContinuityForm::volume;
 
         parallel_for_each(n, [&](std::size_t i) {
             out.ax[i] = out.ay[i] = out.drho[i] = out.max_mu[i] = 0;
@@ -559,92 +603,22 @@ struct RatesLoop {
                 const real m_j = P.m[j];
                 const real vdotg = q.F * vr; // v_ij . grad_i W_ij = v_ji . grad_j W_ji
                 real drho_j;
-                if constexpr (Continuity == ContinuityForm::density) {
-                    acc.drho += m_j * vdotg;
-                    drho_j = m_i * vdotg;
-                } else {
+                if (volume_continuity) {
                     acc.drho += rho_i * (m_j * q.inv_rho_j) * vdotg;
                     drho_j = rho_j * (m_i * inv_rho_i) * vdotg;
+                } else {
+                    acc.drho += m_j * vdotg;
+                    drho_j = m_i * vdotg;
                 }
                 // Momentum per unit masses: i gets m_j t, j gets -m_i t.
-                const PhaseConstants& ph_j = ctx.phases[P.phase[j]];
                 q.m_j = 1;
                 q.rho_i = rho_i;
                 q.rho_j = rho_j;
                 q.c_i = ph_i.c0;
-                q.c_j = ph_j.c0;
+                q.c_j = ctx.phases[P.phase[j]].c0;
                 q.yi = y_i;
                 q.yj = s.y[j];
-                // The pressure term's coefficient (symmetric in i <-> j).
-                real pij;
-                [[maybe_unused]] bool cross = false; // two fluid particles of two phases
-                if constexpr (Multi) {
-                    const real pp = p_i + s.p[j], inv_rr = inv_rho_i * q.inv_rho_j;
-                    pij = volume_pressure ? pp * inv_rr : pr_i + s.p[j] * q.inv_rho_j * q.inv_rho_j;
-                    cross = fluid_i && fluid_j && P.phase[j] != P.phase[i];
-                    if (cross) // Grenier's R_ij (eq. 8)
-                        pij += ctx.interface_coef[P.phase[i] * ctx.nph + P.phase[j]] *
-                               std::abs(pp) * inv_rr;
-                } else {
-                    pij = pr_i + s.p[j] * q.inv_rho_j * q.inv_rho_j;
-                }
-                // The pair viscosity, as the gather loop forms it from either side.
-                if (Multi && cross) {
-                    // Owen mixture viscosity (eq. 17) with the pair's mean concentration.
-                    const real c_ij = 0.5 * (out.concentration[i] + out.concentration[j]);
-                    q.nu_ij = ctx.nu_carrier /
-                              (1 + c_ij * ctx.owen_ratio[P.phase[i] * ctx.nph + P.phase[j]]);
-                } else if constexpr (NonNewtonian) {
-                    // Eq. 16; with a wall, the fluid particle's own viscosity.
-                    const real eta_ij = !fluid_j   ? out.eta[i]
-                                        : !fluid_i ? out.eta[j]
-                                        : harmonic ? harmonic_mean(out.eta[i], out.eta[j])
-                                                   : 0.5 * (out.eta[i] + out.eta[j]);
-                    q.nu_ij = 2 * eta_ij * q.inv_rho_sum;
-                } else if constexpr (morris) {
-                    q.nu_ij = 0.5 * (ph_i.nu + ph_j.nu);
-                }
-                Acc t;
-                t.ax = -pij * q.F * dx;
-                t.ay = -pij * q.F * dy;
-                // rheology_form = "stress" between two particles of one non-Newtonian
-                // phase: (tau_i/rho_i^2 + tau_j/rho_j^2) . grad W instead of Morris.
-                bool stress_pair = false;
-                if constexpr (NonNewtonian)
-                    stress_pair = stress_form && fluid_i && fluid_j && P.phase[j] == P.phase[i] &&
-                                  ctx.rheology[P.phase[i]].non_newtonian;
-                if (stress_pair) {
-                    const real sxx = out.rxx[i] + out.rxx[j];
-                    const real sxy = out.rxy[i] + out.rxy[j];
-                    const real syy = out.ryy[i] + out.ryy[j];
-                    t.ax += sxx * q.F * dx + sxy * q.F * dy;
-                    t.ay += sxy * q.F * dx + syy * q.F * dy;
-                } else if constexpr (morris && dynamic) {
-                    if (fluid_i && fluid_j) {
-                        visc.apply(q, t);
-                    } else {
-                        // Morris's no-slip across the wall line; (dx, dy) from the
-                        // wall particle to the fluid one. A free-slip wall: none.
-                        const std::size_t w = fluid_i ? j : i;
-                        if (!P.free_slip[w]) {
-                            const real beta = fluid_i ? no_slip_factor(P, j, dx, dy)
-                                                      : no_slip_factor(P, i, -dx, -dy);
-                            Pair qw = q;
-                            qw.dvx *= beta;
-                            qw.dvy *= beta;
-                            visc.apply(qw, t);
-                        }
-                    }
-                } else {
-                    visc.apply(q, t);
-                }
-                if constexpr (Sps) {
-                    const real sxx = out.txx[i] + out.txx[j];
-                    const real sxy = out.txy[i] + out.txy[j];
-                    const real syy = out.tyy[i] + out.tyy[j];
-                    t.ax += sxx * q.F * dx + sxy * q.F * dy;
-                    t.ay += sxy * q.F * dx + syy * q.F * dy;
-                }
+                const Acc t = pair_momentum(terms, q, i, j, fluid_i, fluid_j, p_i, pr_i, inv_rho_i);
                 if (fluid_i) {
                     acc.ax += m_j * t.ax;
                     acc.ay += m_j * t.ay;
@@ -674,6 +648,17 @@ struct RatesLoop {
                 out.ax[i] = out.ay[i] = 0;
             }
         });
+    }
+
+    static MomentumTerms make_terms(const RateContext& ctx, const StateView& s, const Rates& out) {
+        const SceneSpec& sc = *ctx.scene;
+        return {ctx,
+                s,
+                out,
+                make_viscosity(ctx),
+                sc.viscosity_average == ViscosityAverage::harmonic,
+                sc.pressure_gradient == PressureGradient::volume,
+                !out.rxx.empty()};
     }
 
     static Viscosity make_viscosity(const RateContext& ctx) {

@@ -1,9 +1,10 @@
 // The registry's model tables as types, shared by its translation units: a scene's
-// viscosity, diffusion, continuity and rheology choices -> one RatesLoop instantiation,
-// for one kernel and boundary type. Each (kernel, boundary) pair is instantiated in its
-// own file (registry_<kernel>_<boundary>.cpp) so that the build compiles them in
-// parallel: every RatesLoop is compiled three times (instruction-set clones) and the
-// single file took 15 minutes on 2 cores. registry.cpp picks the kernel and boundary.
+// viscosity, diffusion and rheology choices -> one RatesLoop instantiation, for one kernel
+// and boundary type (the continuity form is a runtime switch inside the loop). Each
+// (kernel, boundary) pair is instantiated in its own file (registry_<kernel>_<boundary>.cpp)
+// so that the build compiles them in parallel: every RatesLoop's pair-once loops are
+// compiled three times (instruction-set clones), and the single file took 15 minutes on
+// 2 cores. registry.cpp picks the kernel and boundary.
 #pragma once
 
 #include "registry.hpp"
@@ -44,43 +45,35 @@ template <class F> auto with_diffusion(DensityDiffusionKind d, F&& f) {
     return f(Tag<DensityDiffusionFourtakas2019>{});
 }
 
-template <class F> auto with_continuity(ContinuityForm c, F&& f) {
-    if (c == ContinuityForm::volume)
-        return f(Value<ContinuityForm::volume>{});
-    return f(Value<ContinuityForm::density>{});
-}
-
 /// Rheology and phases: a scene with a non-Newtonian phase gets the variant of the loop
 /// that computes effective viscosities; a two-phase scene the variant that adds the
 /// interface terms. Both act through the Morris laminar term and the two-phase one
 /// needs the volume continuity form, so the variants exist only with those (the reader
 /// enforces it with a message naming the key; this is the solver's own guard).
-template <class K, class V, bool Sps, class D, BoundaryKind B, ContinuityForm C>
-RatesFunction pick_physics(bool non_newtonian, bool multiphase) {
+template <class K, class V, bool Sps, class D, BoundaryKind B>
+RatesFunction pick_physics(bool non_newtonian, bool multiphase, ContinuityForm continuity) {
     if constexpr (std::is_same_v<V, ViscosityMorris1997>) {
-        if constexpr (C == ContinuityForm::volume)
-            if (multiphase)
-                return &RatesLoop<K, V, Sps, D, B, C, LoopPhysics::multiphase>::run;
-        if (multiphase)
-            throw std::invalid_argument("a two-phase scene needs continuity = \"volume\"");
+        if (multiphase) {
+            if (continuity != ContinuityForm::volume)
+                throw std::invalid_argument("a two-phase scene needs continuity = \"volume\"");
+            return &RatesLoop<K, V, Sps, D, B, LoopPhysics::multiphase>::run;
+        }
         if (non_newtonian)
-            return &RatesLoop<K, V, Sps, D, B, C, LoopPhysics::rheology>::run;
+            return &RatesLoop<K, V, Sps, D, B, LoopPhysics::rheology>::run;
     } else if (non_newtonian || multiphase) {
         throw std::invalid_argument(
             "rheology and two-phase scenes need viscosity = \"laminar\" or \"laminar_sps\"");
     }
-    return &RatesLoop<K, V, Sps, D, B, C, LoopPhysics::newtonian>::run;
+    return &RatesLoop<K, V, Sps, D, B, LoopPhysics::newtonian>::run;
 }
 
 /// The RatesLoop for kernel K and boundary B with the scene's other model choices.
 template <class K, BoundaryKind B> RatesFunction rates_function_for(const SceneSpec& s) {
     const bool nn = s.non_newtonian(), mp = s.multiphase();
     return with_viscosity(s.viscosity, [&](auto v, auto sps) {
-        return with_diffusion(s.density_diffusion, [&](auto d) {
-            return with_continuity(s.continuity, [&](auto c) -> RatesFunction {
-                return pick_physics<K, typename decltype(v)::type, decltype(sps)::value,
-                                    typename decltype(d)::type, B, decltype(c)::value>(nn, mp);
-            });
+        return with_diffusion(s.density_diffusion, [&](auto d) -> RatesFunction {
+            return pick_physics<K, typename decltype(v)::type, decltype(sps)::value,
+                                typename decltype(d)::type, B>(nn, mp, s.continuity);
         });
     });
 }
