@@ -607,8 +607,20 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
             ph.fail("nu", "kinematic viscosity must be >= 0");
         p.gamma = ph.in_range("gamma", 1.0, 10.0, 7.0);
         p.rheology = ph.choice("rheology", rheology_names, RheologyKind::newtonian);
-        static const char* hbp_keys[] = {
-            "mu0", "n", "m", "friction_angle", "cohesion", "eta_max", "yield_pressure"};
+        static const char* hbp_keys[] = {"mu0",
+                                         "n",
+                                         "m",
+                                         "friction_angle",
+                                         "cohesion",
+                                         "eta_max",
+                                         "yield_pressure",
+                                         "friction_law",
+                                         "mu_s",
+                                         "mu_2",
+                                         "i0",
+                                         "grain_diameter",
+                                         "grain_density"};
+        static const char* mu_i_keys[] = {"mu_s", "mu_2", "i0", "grain_diameter", "grain_density"};
         if (p.rheology == RheologyKind::hbp) {
             if (ph.has("nu"))
                 ph.fail("nu", "a \"hbp\" phase takes its viscosity from mu0, n, m and the "
@@ -625,6 +637,22 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
                 ph.choice("yield_pressure", yield_pressure_names, YieldPressure::total);
             if (p.yield_pressure == YieldPressure::effective)
                 out.locations[ph.path() + ".yield_pressure"] = ph.where("yield_pressure");
+            p.friction_law =
+                ph.choice("friction_law", friction_law_names, FrictionLaw::mohr_coulomb);
+            if (p.friction_law == FrictionLaw::mu_i) {
+                p.mu_s = ph.in_range("mu_s", 0.0, 10.0, 0.38);
+                p.mu_2 = ph.in_range("mu_2", 0.0, 10.0, 0.64);
+                if (p.mu_2 < p.mu_s)
+                    ph.fail("mu_2", "must be >= mu_s (the friction grows with the inertial "
+                                    "number I)");
+                p.i0 = ph.positive("i0", 0.279);
+                p.grain_diameter = ph.positive("grain_diameter");
+                p.grain_density = ph.positive("grain_density", p.rho0);
+            } else {
+                for (const char* k : mu_i_keys)
+                    if (ph.has(k))
+                        ph.fail(k, "applies to friction_law = \"mu_i\" only");
+            }
             p.nu = p.mu0 / p.rho0; // for reports only
         } else {
             for (const char* k : hbp_keys)
@@ -918,8 +946,14 @@ std::string resolved_toml(const SceneSpec& s, const std::string& git_revision) {
               << "\nfriction_angle = " << num(p.friction_angle)
               << "\ncohesion = " << num(p.cohesion) << "\neta_max = " << num(p.eta_max)
               << "\nyield_pressure = "
-              << quoted(std::string(name_of(yield_pressure_names, p.yield_pressure))) << "\n";
-        else
+              << quoted(std::string(name_of(yield_pressure_names, p.yield_pressure)))
+              << "\nfriction_law = "
+              << quoted(std::string(name_of(friction_law_names, p.friction_law))) << "\n";
+        if (p.non_newtonian() && p.friction_law == FrictionLaw::mu_i)
+            o << "mu_s = " << num(p.mu_s) << "\nmu_2 = " << num(p.mu_2) << "\ni0 = " << num(p.i0)
+              << "\ngrain_diameter = " << num(p.grain_diameter)
+              << "\ngrain_density = " << num(p.grain_density) << "\n";
+        if (!p.non_newtonian())
             o << "nu = " << num(p.nu) << "\n";
     }
     for (const MotionSpec& m : s.motions) {

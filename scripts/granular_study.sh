@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # The granular-collapse study of cases/granular_collapse_lajeunesse/README.md: the case at
-# two resolutions and its sensitivity to mu0, m and eta_max (coarse), then results.md and
-# the static-core figure. --reuse keeps run folders that already hold a summary.json.
+# two resolutions and its sensitivity to mu0, m, eta_max, phi, the viscous form and the pair
+# mean (coarse), the mu(I) variant (scene_mu_i.toml) at both resolutions, then results.md
+# and the static-core figure. --reuse keeps run folders that already hold a summary.json.
 # About 35 minutes on 2 cores without --reuse (the l0/40 run alone ~25); --no-fine skips it.
 #   scripts/granular_study.sh [--reuse] [--no-fine]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=build/bin
 SCENE=cases/granular_collapse_lajeunesse/scene.toml
+SCENE_MU_I=cases/granular_collapse_lajeunesse/scene_mu_i.toml
 OUT=runs/granular
 reuse="" fine=yes
 for a in "$@"; do
@@ -19,10 +21,10 @@ for a in "$@"; do
 done
 mkdir -p "$OUT" docs/figures
 coarse=(--set discretisation.dx=0.00265 --set time.end=0.5)
-run() { # name, then --set arguments
+run() { # name, then --set arguments (scene: $scene, default the case's scene.toml)
     local name=$1; shift
     if [[ $reuse == --reuse && -f $OUT/$name/summary.json ]]; then return; fi
-    $BIN/sedisph run "$SCENE" -o "$OUT/$name" --overwrite -q "$@"
+    $BIN/sedisph run "${scene:-$SCENE}" -o "$OUT/$name" --overwrite -q "$@"
 }
 run coarse "${coarse[@]}"
 run coarse_mu0_1.5 "${coarse[@]}" --set "phase[0].mu0=1.5"
@@ -31,7 +33,13 @@ run coarse_m200 "${coarse[@]}" --set "phase[0].m=200.0"
 run coarse_eta_max_5000 "${coarse[@]}" --set "phase[0].eta_max=5000.0"
 run coarse_stress "${coarse[@]}" --set physics.rheology_form=stress
 run coarse_phi30 "${coarse[@]}" --set "phase[0].friction_angle=30.0"
-[[ $fine == yes ]] && run fine --set time.end=0.5
+run coarse_arithmetic "${coarse[@]}" --set physics.viscosity_average=arithmetic
+scene=$SCENE_MU_I run coarse_mu_i "${coarse[@]}"
+scene=$SCENE_MU_I run coarse_mu_i_arithmetic "${coarse[@]}" --set physics.viscosity_average=arithmetic
+if [[ $fine == yes ]]; then
+    run fine --set time.end=0.5
+    scene=$SCENE_MU_I run fine_mu_i --set time.end=0.5
+fi
 for r in "$OUT"/*/; do
     $BIN/sedisph-post -q front "$r" --phase beads -o "$r/front.csv"
 done

@@ -102,7 +102,7 @@ struct RatesLoop {
                 out.txx[i] = out.txy[i] = out.tyy[i] = 0;
             if (P.kind[i] != Kind::fluid) {
                 if constexpr (NonNewtonian)
-                    out.eta[i] = out.strain_rate[i] = out.yield_stress[i] = 0;
+                    out.eta[i] = out.eta_wall[i] = out.strain_rate[i] = out.yield_stress[i] = 0;
                 if constexpr (Multi)
                     out.concentration[i] = 0;
                 return;
@@ -127,9 +127,13 @@ struct RatesLoop {
                         else
                             p_yield = s.p[i] - out.pore_pressure[i];
                     }
-                    const real tau_y = rh.yield.tau_y(p_yield);
+                    const real tau_y = rh.yield.tau_y(p_yield, gd);
                     out.yield_stress[i] = tau_y;
                     out.eta[i] = rh.hbp.eta(gd, tau_y);
+                    // At the wall line, dx/2 below a first row: the yield stress of the
+                    // overburden there, which includes the particle's own lower half.
+                    out.eta_wall[i] =
+                        rh.hbp.eta(gd, rh.yield.tau_y(p_yield + rh.half_cell_weight, gd));
                     if (!out.rxx.empty()) { // rheology_form = "stress"
                         const real dv = dudx + dvdy;
                         const real f = out.eta[i] / (s.rho[i] * s.rho[i]);
@@ -139,7 +143,7 @@ struct RatesLoop {
                     }
                 } else {
                     out.yield_stress[i] = 0;
-                    out.eta[i] = s.rho[i] * ctx.phases[P.phase[i]].nu;
+                    out.eta[i] = out.eta_wall[i] = s.rho[i] * ctx.phases[P.phase[i]].nu;
                 }
             }
         };
@@ -330,9 +334,9 @@ struct RatesLoop {
             q.nu_ij =
                 ctx.nu_carrier / (1 + c_ij * ctx.owen_ratio[P.phase[i] * ctx.nph + P.phase[j]]);
         } else if constexpr (NonNewtonian) {
-            // Eq. 16; with a wall, the fluid particle's own viscosity.
-            const real eta_ij = !fluid_j     ? out.eta[i]
-                                : !fluid_i   ? out.eta[j]
+            // Eq. 16; with a wall, the fluid particle's law at the wall line (eta_wall).
+            const real eta_ij = !fluid_j     ? out.eta_wall[i]
+                                : !fluid_i   ? out.eta_wall[j]
                                 : m.harmonic ? harmonic_mean(out.eta[i], out.eta[j])
                                              : 0.5 * (out.eta[i] + out.eta[j]);
             q.nu_ij = 2 * eta_ij * q.inv_rho_sum;

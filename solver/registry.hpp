@@ -75,6 +75,13 @@ inline constexpr std::array rheology_names{
         "Herschel-Bulkley-Papanastasiou with Mohr-Coulomb yield (method eq. 14-15)"},
 };
 
+inline constexpr std::array friction_law_names{
+    NameEntry<FrictionLaw>{"mohr_coulomb", FrictionLaw::mohr_coulomb,
+                           "tau_y = p sin(phi) + c cos(phi) (method eq. 14); default"},
+    NameEntry<FrictionLaw>{"mu_i", FrictionLaw::mu_i,
+                           "tau_y = mu(I) p + c cos(phi), Jop et al. (2006); not the method's"},
+};
+
 inline constexpr std::array yield_pressure_names{
     NameEntry<YieldPressure>{"total", YieldPressure::total,
                              "tau_y from the particle's pressure, clamped at 0; default"},

@@ -19,6 +19,7 @@ enum class BoundaryKind { repulsive, dynamic };
 enum class MotionKind { linear, sinusoidal };
 enum class RheologyKind { newtonian, hbp };
 enum class YieldPressure { total, overburden, effective };
+enum class FrictionLaw { mohr_coulomb, mu_i };
 enum class ViscosityAverage { harmonic, arithmetic };
 /// How a non-Newtonian phase's stress enters the momentum equation: `morris`, the
 /// method's laminar term with the pair viscosity (method.md §2 eq. 4 term 3, §4 eq. 16),
@@ -47,6 +48,11 @@ struct PhaseSpec {
     real cohesion = 0;       // Mohr-Coulomb cohesion [Pa]
     real eta_max = 1e3;      // viscosity cap [Pa s]
     YieldPressure yield_pressure = YieldPressure::total;
+    // friction_law = "mu_i" (models/rheology.hpp MuIFriction): mu(I) in place of sin(phi)
+    FrictionLaw friction_law = FrictionLaw::mohr_coulomb;
+    real mu_s = 0.38, mu_2 = 0.64, i0 = 0.279; // [-]
+    real grain_diameter = 0;                   // d [m]
+    real grain_density = 0;                    // rho_s [kg/m^3]; 0: rho0
 
     bool non_newtonian() const { return rheology != RheologyKind::newtonian; }
 };

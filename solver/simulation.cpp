@@ -54,8 +54,23 @@ Simulation::Simulation(SceneSpec scene)
         rh.non_newtonian = ph.non_newtonian();
         rh.hbp = {ph.mu0, ph.n, ph.m, ph.eta_max};
         const real phi = ph.friction_angle * pi / 180;
-        rh.yield = {std::sin(phi), ph.cohesion * std::cos(phi)};
+        rh.yield.sin_phi = std::sin(phi);
+        rh.yield.c_cos_phi = ph.cohesion * std::cos(phi);
+        if (ph.friction_law == FrictionLaw::mu_i) {
+            rh.yield.rate_dependent = true;
+            rh.yield.mu_i = {ph.mu_s, ph.mu_2, ph.i0, ph.grain_diameter,
+                             ph.grain_density > 0 ? ph.grain_density : ph.rho0};
+        }
         rh.yield_pressure = ph.yield_pressure;
+        {
+            // The weight of half a particle (dx/2 of its phase; buoyant under a carrier
+            // fluid when the yield pressure is the grains' overburden or effective stress).
+            real w = ph.rho0;
+            if (scene_.multiphase() && ph.yield_pressure != YieldPressure::total &&
+                &ph != &scene_.phases[static_cast<std::size_t>(scene_.carrier_phase())])
+                w -= scene_.phases[static_cast<std::size_t>(scene_.carrier_phase())].rho0;
+            rh.half_cell_weight = w * g * 0.5 * scene_.dx;
+        }
         overburden_ =
             overburden_ || (rh.non_newtonian && ph.yield_pressure == YieldPressure::overburden);
         pore_ = pore_ || (rh.non_newtonian && ph.yield_pressure == YieldPressure::effective);
@@ -303,7 +318,9 @@ real Simulation::stable_dt(DtLimit& limit) const {
         nu_max = parallel_reduce_det(
             P_.size(), real{0},
             [&](std::size_t i) {
-                return P_.kind[i] == Kind::fluid ? rates_.eta[i] / P_.rho[i] : real{0};
+                return P_.kind[i] == Kind::fluid
+                           ? std::max(rates_.eta[i], rates_.eta_wall[i]) / P_.rho[i]
+                           : real{0};
             },
             [](real a, real b) { return std::max(a, b); });
     if (laminar && nu_max > 0) {
@@ -336,6 +353,7 @@ void Simulation::size_scratch() {
     }
     if (scene_.non_newtonian() || scene_.multiphase()) {
         rates_.eta.resize(n);
+        rates_.eta_wall.resize(n);
         rates_.strain_rate.resize(n);
         rates_.yield_stress.resize(n);
         if (scene_.rheology_form == RheologyForm::stress) {

@@ -63,6 +63,11 @@ struct Rates {
     // Rheology (only sized when a phase is non-Newtonian): effective dynamic viscosity
     // [Pa s], |strain rate| [1/s] and yield stress [Pa] of each particle.
     std::vector<real> eta, strain_rate, yield_stress;
+    // The viscosity a wall pair uses [Pa s]: the particle's law at the wall line, i.e. with
+    // the yield pressure plus the weight of the particle's own lower half (PhaseRheology::
+    // half_cell_weight), so that a particle row next to a wall carries the yield stress of
+    // the wall's overburden, not of its own centre (models/rheology.hpp).
+    std::vector<real> eta_wall;
     // rheology_form = "stress": each non-Newtonian particle's deviatoric stress / rho^2.
     std::vector<real> rxx, rxy, ryy;
     // Overburden pressure rho0 |g| (surface - y) [Pa], for yield_pressure = "overburden".

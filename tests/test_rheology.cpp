@@ -67,6 +67,39 @@ TEST_CASE("Mohr-Coulomb yield stress", "[rheology]") {
     CHECK(y.tau_y(0) == Approx(10 * std::cos(phi)));
 }
 
+TEST_CASE("mu(I) friction: limits, monotonic, against the paper's formula", "[rheology]") {
+    // Glass beads of Jop, Forterre & Pouliquen (2006).
+    MohrCoulombYield y;
+    y.rate_dependent = true;
+    y.c_cos_phi = 5;
+    y.mu_i = {0.38, 0.64, 0.279, 1.15e-3, 2500};
+    const real p = 250; // [Pa]
+    // The slow, obvious route: I = gd d / sqrt(p / rho_s), mu = mu_s + dmu / (I0 / I + 1).
+    for (real gd : rates) {
+        INFO("gd = " << gd);
+        const real I = gd * 1.15e-3 / std::sqrt(p / 2500);
+        const real mu = I > 0 ? 0.38 + (0.64 - 0.38) / (0.279 / I + 1) : 0.38;
+        CHECK(y.tau_y(p, gd) == Approx(mu * p + 5).epsilon(1e-12));
+    }
+    CHECK(y.tau_y(p, 0) == Approx(0.38 * p + 5));    // I -> 0: mu_s
+    CHECK(y.tau_y(p, 1e12) == Approx(0.64 * p + 5)); // I -> inf: mu_2
+    CHECK(y.tau_y(-100, 10) == Approx(5));           // tension: cohesion only
+    CHECK(y.tau_y(0, 10) == Approx(5));
+    real last = 0;
+    for (real gd : rates) { // strengthens with the strain rate
+        CHECK(y.tau_y(p, gd) >= last);
+        last = y.tau_y(p, gd);
+    }
+    // At a fixed strain rate, deeper (higher p) means smaller I, so mu falls towards mu_s
+    // while tau_y still grows.
+    CHECK(y.tau_y(1e4, 10) / 1e4 < y.tau_y(100, 10) / 100);
+    CHECK(y.tau_y(1e4, 10) > y.tau_y(100, 10));
+    // Off, the same struct is eq. 14.
+    y.rate_dependent = false;
+    y.sin_phi = 0.375;
+    CHECK(y.tau_y(p, 100) == Approx(0.375 * p + 5));
+}
+
 TEST_CASE("pair viscosity means", "[rheology]") {
     CHECK(harmonic_mean(2, 2) == 2);
     CHECK(harmonic_mean(1, 3) == Approx(1.5));

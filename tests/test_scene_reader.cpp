@@ -89,13 +89,15 @@ TEST_CASE("command-line overrides (set key=value) apply, and their errors name t
 }
 
 TEST_CASE("resolved scenes read back to the same scene", "[scene]") {
-    for (const char* name : {"hydrostatic", "dambreak_martin_moyce", "dambreak_lobovsky"}) {
+    for (const char* name :
+         {"hydrostatic/scene.toml", "dambreak_martin_moyce/scene.toml",
+          "dambreak_lobovsky/scene.toml", "granular_collapse_lajeunesse/scene_mu_i.toml"}) {
         INFO(name);
-        const fs::path p = fs::path(SEDISPH_SOURCE_DIR) / "cases" / name / "scene.toml";
+        const fs::path p = fs::path(SEDISPH_SOURCE_DIR) / "cases" / name;
         const io::LoadedScene a = io::read_scene(p.string());
         const std::string text = io::resolved_toml(a.spec, "test");
-        const fs::path tmp =
-            fs::temp_directory_path() / (std::string("resolved_") + name + ".toml");
+        const fs::path tmp = fs::temp_directory_path() /
+                             ("resolved_" + fs::path(name).parent_path().string() + ".toml");
         std::ofstream(tmp) << text;
         const io::LoadedScene b = io::read_scene(tmp.string());
         CHECK(io::resolved_toml(b.spec, "test") == text);

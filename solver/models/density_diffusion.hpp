@@ -33,6 +33,7 @@ struct PhaseRheology {
     HerschelBulkleyPapanastasiou hbp{};
     MohrCoulombYield yield{};
     YieldPressure yield_pressure = YieldPressure::total; // which p enters tau_y (eq. 14)
+    real half_cell_weight = 0; // rho0 |g| dx/2 [Pa]: yield pressure at a wall line (eta_wall)
 };
 
 struct NoDensityDiffusion {

@@ -20,6 +20,17 @@
 //   phi internal friction angle, c [Pa] cohesion. p is the particle's pressure (total,
 //   or effective = total minus pore-water pressure in two-phase runs: a scene option).
 //
+// MuIFriction (Jop, Forterre & Pouliquen 2006, Nature 441:727; GDR MiDi 2004): an option
+// in place of eq. 14's constant sin(phi), not the method's law. Dense granular flow
+// strengthens with the inertial number:
+//   tau_y = mu(I) p + c cos(phi),   mu(I) = mu_s + (mu_2 - mu_s) / (I0 / I + 1),
+//   I = |gd| d / sqrt(p / rho_s)   [-]  (d grain diameter [m], rho_s grain density [kg/m^3])
+//   Limits: I -> 0 (slow or deep flow): mu_s; I -> inf: mu_2; p <= 0: tau_y = c cos(phi).
+//   Glass beads (Jop et al. 2006): mu_s = tan 20.9 deg = 0.38, mu_2 = tan 32.76 deg = 0.64,
+//   I0 = 0.279. |gd| is eq. 13's, the same magnitude Jop et al. use. With the HBP form
+//   eta = tau_y (1 - exp(-m |gd|)) / |gd| + ... this is the Papanastasiou-regularised
+//   mu(I) rheology.
+//
 // Pair viscosity between two particles of non-Newtonian phases, eq. 16:
 //   harmonic  eta_ij = 2 eta_i eta_j / (eta_i + eta_j)   (default; favours the weaker)
 //   arithmetic eta_ij = (eta_i + eta_j) / 2              (for comparison)
@@ -38,11 +49,36 @@ inline real strain_rate_magnitude(real dudx, real dudy, real dvdx, real dvdy) {
     return std::sqrt(2 * dudx * dudx + 2 * dvdy * dvdy + s * s);
 }
 
+/// mu(I) of Jop et al. (2006).
+struct MuIFriction {
+    real mu_s = 0.38;  // [-] static friction, I -> 0
+    real mu_2 = 0.64;  // [-] limiting friction, I -> inf
+    real i0 = 0.279;   // [-]
+    real d = 1e-3;     // grain diameter [m]
+    real rho_s = 2500; // grain density [kg/m^3]
+
+    /// Inertial number at strain rate gd [1/s] and pressure p > 0 [Pa].
+    real inertial_number(real gd, real p) const { return gd * d * std::sqrt(rho_s / p); }
+    /// mu(I) = mu_s + (mu_2 - mu_s) I / (I0 + I): the paper's form, without 0/0 at I = 0.
+    real mu(real I) const { return mu_s + (mu_2 - mu_s) * I / (i0 + I); }
+};
+
 struct MohrCoulombYield {
     real sin_phi = 0;
-    real c_cos_phi = 0; // cohesion * cos(phi) [Pa]
+    real c_cos_phi = 0;          // cohesion * cos(phi) [Pa]
+    bool rate_dependent = false; // friction_law = "mu_i": mu(I) in place of sin(phi)
+    MuIFriction mu_i{};
 
-    real tau_y(real p) const { return std::max<real>(p, 0) * sin_phi + c_cos_phi; }
+    /// Yield stress [Pa] at pressure p [Pa] (clamped at 0) and strain rate gd [1/s]
+    /// (used by mu(I) only).
+    real tau_y(real p, real gd = 0) const {
+        const real pp = std::max<real>(p, 0);
+        if (!rate_dependent)
+            return pp * sin_phi + c_cos_phi;
+        if (pp <= 0)
+            return c_cos_phi;
+        return pp * mu_i.mu(mu_i.inertial_number(gd, pp)) + c_cos_phi;
+    }
 };
 
 struct HerschelBulkleyPapanastasiou {
