@@ -573,6 +573,9 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
         else
             b.node("still_water_level");
         s.repulsive_k = b.positive("repulsive_k", 20.0);
+        s.wall_density = b.choice("wall_density", wall_density_names, WallDensity::continuity);
+        if (s.boundary == BoundaryKind::repulsive && b.has("wall_density"))
+            b.fail("wall_density", "applies to dynamic walls only (boundary.type = \"dynamic\")");
         if (s.boundary == BoundaryKind::dynamic &&
             (b.has("still_water_level") || b.has("repulsive_k")))
             b.fail(b.has("repulsive_k") ? "repulsive_k" : "still_water_level",
@@ -932,6 +935,8 @@ std::string resolved_toml(const SceneSpec& s, const std::string& git_revision) {
     if (s.boundary == BoundaryKind::dynamic) {
         if (s.wall_layers > 0)
             o << "layers = " << s.wall_layers << "\n";
+        o << "wall_density = " << quoted(std::string(name_of(wall_density_names, s.wall_density)))
+          << "\n";
     } else {
         if (!std::isnan(s.still_water_level))
             o << "still_water_level = " << num(s.still_water_level) << "\n";

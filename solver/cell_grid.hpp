@@ -19,7 +19,9 @@
 #include "types.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <type_traits>
 #include <vector>
@@ -146,9 +148,34 @@ class CellGrid {
         const std::size_t c = cell_[i];
         if (c >= cell_count())
             return;
+        scan_around(c, x[i], y[i], i, x, y, radius, f);
+    }
+
+    /// f(j, dx, dy, r2) for every particle j with |p - r_j| < radius, (dx, dy) = p - r_j,
+    /// around a point p that need not be a particle (the ghost nodes of mDBC walls); the
+    /// order as in for_each_neighbor. A point outside the grid has no neighbours.
+    template <class F>
+    void for_each_near(real px, real py, std::span<const real> x, std::span<const real> y,
+                       real radius, F&& f) const {
+        if (periodic_) { // into the period, as the particles are
+            px -= period_ * std::floor((px - lo_.x) / period_);
+        }
+        const std::size_t c = cell_of(px, py);
+        if (c >= cell_count())
+            return;
+        scan_around(c, px, py, std::numeric_limits<std::size_t>::max(), x, y, radius, f);
+    }
+
+  private:
+    /// The neighbour scan of for_each_neighbor and for_each_near: the cells within reach of
+    /// cell c, particles j != skip within radius of (xi, yi).
+    template <class F>
+    SEDISPH_INLINE void scan_around(std::size_t c, real xi, real yi, std::size_t skip,
+                                    std::span<const real> x, std::span<const real> y, real radius,
+                                    F& f) const {
         const std::int64_t cy = static_cast<std::int64_t>(c) / ncx_;
         const std::int64_t cx = static_cast<std::int64_t>(c) - cy * ncx_;
-        const real xi = x[i], yi = y[i], r2max = radius * radius;
+        const real r2max = radius * radius;
         auto scan = [&](std::int64_t row, std::int64_t x0, std::int64_t x1, auto periodic)
                         SEDISPH_LAMBDA_INLINE {
                             const index kb = start_[static_cast<std::size_t>(row * ncx_ + x0)];
@@ -164,7 +191,7 @@ class CellGrid {
                                 }
                                 const real dy = yi - y[j];
                                 const real r2 = dx * dx + dy * dy;
-                                if (r2 < r2max && j != i)
+                                if (r2 < r2max && static_cast<std::size_t>(j) != skip)
                                     f(static_cast<std::size_t>(j), dx, dy, r2);
                             }
                         };
@@ -186,6 +213,7 @@ class CellGrid {
         }
     }
 
+  public:
     /// Blocks of the pair-once traversal: squares of block_side x block_side cells.
     /// Fixed (never from the thread count), so the order of every sum built on it is too.
     static constexpr std::int64_t block_side = 8;

@@ -62,6 +62,14 @@ inline constexpr std::array boundary_names{
                             "Monaghan & Kos (1999) repulsive wall particles, as in the paper"},
 };
 
+inline constexpr std::array wall_density_names{
+    NameEntry<WallDensity>{"continuity", WallDensity::continuity,
+                           "integrated from the fluid by the continuity equation (DBC); default"},
+    NameEntry<WallDensity>{"extrapolated", WallDensity::extrapolated,
+                           "the fluid pressure extrapolated to each wall particle from its ghost "
+                           "node, first-order corrected (mDBC, English et al. 2022)"},
+};
+
 inline constexpr std::array motion_names{
     NameEntry<MotionKind>{"linear", MotionKind::linear, "constant velocity between start and end"},
     NameEntry<MotionKind>{"sinusoidal", MotionKind::sinusoidal,

@@ -16,6 +16,9 @@ enum class ContinuityForm { density, volume };
 enum class DensityDiffusionKind { none, molteni_colagrossi2009, fourtakas2019 };
 enum class ViscosityKind { none, artificial, laminar, laminar_sps };
 enum class BoundaryKind { repulsive, dynamic };
+/// Density of dynamic wall particles: integrated by the continuity equation (DBC), or
+/// extrapolated from the fluid at a ghost node each evaluation (mDBC, English et al. 2022).
+enum class WallDensity { continuity, extrapolated };
 enum class MotionKind { linear, sinusoidal };
 enum class RheologyKind { newtonian, hbp };
 enum class YieldPressure { total, overburden, effective };
@@ -138,6 +141,7 @@ struct SceneSpec {
     BoundaryKind boundary = BoundaryKind::dynamic;
     real wall_spacing = 0; // spacing of wall particles along a wall; 0: default for the type
     int wall_layers = 0;   // dynamic walls: layers of particles; 0: enough to cover 2h
+    WallDensity wall_density = WallDensity::continuity;              // dynamic walls only
     real still_water_level = std::numeric_limits<real>::quiet_NaN(); // repulsive: auto if NaN
     real repulsive_k = 20; // velocity factor of eps(u_perp), SPHysics guide value
 

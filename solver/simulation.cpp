@@ -42,6 +42,8 @@ Simulation::Simulation(SceneSpec scene)
     ctx_.grid = &grid_;
     ctx_.scene = &scene_;
     ctx_.h = scene_.h();
+    mdbc_ = scene_.boundary == BoundaryKind::dynamic &&
+            scene_.wall_density == WallDensity::extrapolated;
     ctx_.eta2 = 0.01 * ctx_.h * ctx_.h;
     ctx_.support = 2 * ctx_.h;
     ctx_.wall_spacing = built_.wall_spacing;
@@ -161,6 +163,88 @@ void Simulation::update_pressure(const real* rho, real* p) const {
                    ? eos_B_[ph] * (r3 * r3 * r - 1)
                    : eos_B_[ph] * (std::pow(r, scene_.phases[ph].gamma) - 1);
     });
+}
+
+namespace {
+
+/// mDBC (English et al. 2022, Comp. Part. Mech. 9:1): the pressure of the fluid at the ghost
+/// node g of wall particle b, mirrored across the wall line (g = x_b + 2 d_b n), by the
+/// first-order corrected kernel interpolation
+///   [ sum V W        sum V W (x_j - g)^T      ] [ p_g      ]   [ sum V p W      ]
+///   [ sum V grad W   sum V grad W (x_j - g)^T ] [ grad p_g ] = [ sum V p grad W ]
+/// (V = m_j/rho_j, fluid j within 2h of g), then p_b = p_g + (x_b - g) . grad p_g, floored
+/// at 0 (walls never pull fluid in, as with continuity walls), and rho_b from b's phase EOS.
+/// A nearly singular matrix (|det| < 1e-3: a ghost with few fluid neighbours, at a free
+/// surface or a corner) falls back to the Shepard mean; no fluid near g leaves p_b = 0.
+/// Pressure, not density, is extrapolated: it is continuous across a two-phase interface.
+template <class K>
+void mdbc_walls(const Particles& P, const CellGrid& grid, real h, const real* x, const real* y,
+                real* rho, real* p, const std::vector<PhaseConstants>& phases) {
+    const K kernel(h);
+    const std::size_t n = P.size();
+    const std::span<const real> xs(x, n), ys(y, n);
+    const real support = 2 * h;
+    parallel_for_each(n, [&](std::size_t b) {
+        if (P.kind[b] != Kind::wall)
+            return;
+        const real d = P.wall_dist[b];
+        const real gx = x[b] + 2 * d * P.nx[b], gy = y[b] + 2 * d * P.ny[b];
+        // a[r][c]: rows (W, dW/dx, dW/dy), columns (1, x_j - gx, y_j - gy); rhs per row.
+        real a[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, f[3] = {0, 0, 0};
+        grid.for_each_near(gx, gy, xs, ys, support, [&](std::size_t j, real dx, real dy, real r2) {
+            if (P.kind[j] != Kind::fluid)
+                return;
+            const real r = std::sqrt(r2);
+            const real V = P.m[j] / rho[j];
+            const real w = V * kernel.value(r), F = V * kernel.grad_factor(r);
+            const real row[3] = {w, F * dx, F * dy}; // grad_g W = F (g - x_j)
+            for (int k = 0; k < 3; ++k) {
+                a[k][0] += row[k];
+                a[k][1] -= row[k] * dx; // x_j - gx = -dx
+                a[k][2] -= row[k] * dy;
+                f[k] += row[k] * p[j];
+            }
+        });
+        real pb = 0;
+        const real det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+                         a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+                         a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+        if (std::abs(det) >= 1e-3) {
+            // Cramer's rule for (p_g, dp/dx, dp/dy).
+            auto col = [&](int c) {
+                real m[3][3];
+                for (int r = 0; r < 3; ++r)
+                    for (int k = 0; k < 3; ++k)
+                        m[r][k] = k == c ? f[r] : a[r][k];
+                return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                       m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                       m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+            };
+            const real pg = col(0) / det, dpdx = col(1) / det, dpdy = col(2) / det;
+            pb = pg + (x[b] - gx) * dpdx + (y[b] - gy) * dpdy;
+        } else if (a[0][0] > 0) {
+            pb = f[0] / a[0][0];
+        }
+        pb = std::max<real>(pb, 0);
+        const PhaseConstants& ph = phases[P.phase[b]];
+        p[b] = pb;
+        rho[b] = ph.rho0 * std::pow(1 + pb * ph.inv_B, ph.inv_gamma);
+    });
+}
+
+} // namespace
+
+void Simulation::extrapolate_wall_density(const real* x, const real* y, real* rho, real* p) const {
+    if (scene_.kernel == KernelKind::cubic_spline)
+        mdbc_walls<CubicSpline>(P_, grid_, ctx_.h, x, y, rho, p, ctx_.phases);
+    else
+        mdbc_walls<WendlandC2>(P_, grid_, ctx_.h, x, y, rho, p, ctx_.phases);
+}
+
+void Simulation::evaluate_owned(real* x, real* y, real* vx, real* vy, real* rho, real* p) {
+    if (mdbc_)
+        extrapolate_wall_density(x, y, rho, p);
+    evaluate({x, y, vx, vy, rho, p});
 }
 
 void Simulation::place_walls(real t, real* x, real* y, real* vx, real* vy) const {
@@ -369,7 +453,8 @@ void Simulation::size_scratch() {
 const Rates& Simulation::compute_rates() {
     prepare_neighbours(P_.x.data(), P_.y.data(), false);
     size_scratch();
-    evaluate({P_.x.data(), P_.y.data(), P_.vx.data(), P_.vy.data(), P_.rho.data(), P_.p.data()});
+    evaluate_owned(P_.x.data(), P_.y.data(), P_.vx.data(), P_.vy.data(), P_.rho.data(),
+                   P_.p.data());
     return rates_;
 }
 
@@ -379,7 +464,8 @@ void Simulation::step(real max_dt) {
     size_scratch();
 
     // Forces of state n, then the step they allow.
-    evaluate({P_.x.data(), P_.y.data(), P_.vx.data(), P_.vy.data(), P_.rho.data(), P_.p.data()});
+    evaluate_owned(P_.x.data(), P_.y.data(), P_.vx.data(), P_.vy.data(), P_.rho.data(),
+                   P_.p.data());
     {
         const auto nb = parallel_reduce_det(
             n, std::size_t{0},
@@ -425,7 +511,8 @@ void Simulation::step(real max_dt) {
             yh_[i] = P_.y[i];
             vxh_[i] = P_.vx[i];
             vyh_[i] = P_.vy[i];
-            rhoh_[i] = dynamic
+            // mDBC walls: their density is set from the fluid at each evaluation.
+            rhoh_[i] = dynamic && !mdbc_
                            ? std::max(symplectic::predict_density(P_.rho[i], rates_.drho[i], dt),
                                       eos_rho0_[P_.phase[i]])
                            : P_.rho[i];
@@ -437,7 +524,7 @@ void Simulation::step(real max_dt) {
 
     // Forces of the half-step state.
     prepare_neighbours(xh_.data(), yh_.data(), false);
-    evaluate({xh_.data(), yh_.data(), vxh_.data(), vyh_.data(), rhoh_.data(), ph_.data()});
+    evaluate_owned(xh_.data(), yh_.data(), vxh_.data(), vyh_.data(), rhoh_.data(), ph_.data());
 
     // Corrector (eq. 23).
     parallel_for_each(n, [&](std::size_t i) {
@@ -449,7 +536,7 @@ void Simulation::step(real max_dt) {
             P_.y[i] = cy.x;
             P_.vy[i] = cy.v;
             P_.rho[i] = symplectic::correct_density(P_.rho[i], rates_.drho[i], rhoh_[i], dt);
-        } else if (dynamic) {
+        } else if (dynamic && !mdbc_) {
             // Wall density is not let below rho0, so walls never pull fluid in
             // (DualSPHysics does the same).
             P_.rho[i] =

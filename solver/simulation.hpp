@@ -154,6 +154,9 @@ class Simulation {
     void compute_overburden(const StateView& s);
     void place_walls(real t, real* x, real* y, real* vx, real* vy) const;
     void update_pressure(const real* rho, real* p) const;
+    void extrapolate_wall_density(const real* x, const real* y, real* rho, real* p) const;
+    /// evaluate() at a state this Simulation owns, after the mDBC wall densities.
+    void evaluate_owned(real* x, real* y, real* vx, real* vy, real* rho, real* p);
     real stable_dt(DtLimit& limit) const;
 
     SceneSpec scene_;
@@ -174,6 +177,7 @@ class Simulation {
     std::size_t removed_ = 0;
     double mean_neighbours_ = 0;
     real nu_max_ = 0;
+    bool mdbc_ = false;       // dynamic walls with wall_density = "extrapolated"
     bool overburden_ = false; // some phase takes its yield pressure from the overburden
     bool pore_ = false;       // some phase takes it from the effective pressure
 };
