@@ -74,6 +74,12 @@ add_test(NAME "cli: compare --case runs a case's expect.toml comparisons"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_case.sh $<TARGET_FILE:sedisph>
                  $<TARGET_FILE:sedisph-post> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_case)
 
+# The granular collapse with mu(I) and mDBC walls lands in the published run-out band.
+add_test(NAME "regression: granular collapse (mu(I), mDBC walls, l0/20): run-out inside the published band"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/granular_band.sh $<TARGET_FILE:sedisph>
+                 $<TARGET_FILE:sedisph-post> ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/granular_band)
+
 # A real coarse dam break through every sedisph-post subcommand (and ParaView's client on
 # the view.py that `paraview` writes, where pvpython is available).
 if(SEDISPH_PVPYTHON)

@@ -322,7 +322,8 @@ TEST_CASE("granular collapse: the paper's qualitative findings (coarse)",
                     top = std::max(top, P.y[i]);
             CHECK(P.y[fastest] > top - 2 * scene.spec.dx);
         }
-        // The front stops near 0.48 s at this resolution (cases/.../results.md).
+        // The front stops near 0.33 s at this resolution with mDBC walls (0.48 s before;
+        // cases/.../results.md).
         if (frame == 50)
             front_at_050 = front;
         if (frame == 55) {
