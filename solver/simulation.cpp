@@ -64,15 +64,21 @@ Simulation::Simulation(SceneSpec scene)
                              ph.grain_density > 0 ? ph.grain_density : ph.rho0};
         }
         rh.yield_pressure = ph.yield_pressure;
-        {
-            // The weight of half a particle (dx/2 of its phase; buoyant under a carrier
-            // fluid when the yield pressure is the grains' overburden or effective stress).
-            real w = ph.rho0;
-            if (scene_.multiphase() && ph.yield_pressure != YieldPressure::total &&
-                &ph != &scene_.phases[static_cast<std::size_t>(scene_.carrier_phase())])
-                w -= scene_.phases[static_cast<std::size_t>(scene_.carrier_phase())].rho0;
-            rh.half_cell_weight = w * g * 0.5 * scene_.dx;
-        }
+        // The overburden's weight per unit volume: rho0, less the carrier fluid's density for
+        // a submerged phase of a two-phase scene (buoyancy: the grains' effective stress at
+        // rest, Terzaghi). Used by the overburden and, for half a particle, at a wall line.
+        const bool submerged =
+            scene_.multiphase() &&
+            buoyant_weight_.size() != static_cast<std::size_t>(scene_.carrier_phase());
+        buoyant_weight_.push_back(
+            ph.rho0 -
+            (submerged ? scene_.phases[static_cast<std::size_t>(scene_.carrier_phase())].rho0 : 0));
+        // The yield pressure at a wall line, dx/2 below a first row: plus the weight of half
+        // a particle (buoyant when the yield pressure is the grains' overburden or effective
+        // stress).
+        rh.half_cell_weight =
+            (ph.yield_pressure == YieldPressure::total ? ph.rho0 : buoyant_weight_.back()) * g *
+            0.5 * scene_.dx;
         overburden_ =
             overburden_ || (rh.non_newtonian && ph.yield_pressure == YieldPressure::overburden);
         pore_ = pore_ || (rh.non_newtonian && ph.yield_pressure == YieldPressure::effective);
@@ -352,16 +358,6 @@ void Simulation::compute_overburden(const StateView& s) {
     }
     if (!overburden_)
         return;
-    // The overburden's weight per unit volume: rho0, less the carrier fluid's density for
-    // a submerged phase of a two-phase scene (buoyancy: the grains' effective stress at
-    // rest, Terzaghi).
-    if (buoyant_weight_.empty()) {
-        const bool mp = scene_.multiphase();
-        const auto carrier = static_cast<std::size_t>(scene_.carrier_phase());
-        for (std::size_t k = 0; k < nph; ++k)
-            buoyant_weight_.push_back(scene_.phases[k].rho0 -
-                                      (mp && k != carrier ? scene_.phases[carrier].rho0 : 0));
-    }
     rates_.overburden.resize(n);
     parallel_for_each(n, [&](std::size_t i) {
         rates_.overburden[i] =
