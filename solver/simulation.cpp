@@ -212,19 +212,20 @@ void mdbc_walls(const Particles& P, const CellGrid& grid, real h, const real* x,
             }
         });
         real pb = 0;
-        const real det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
-                         a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
-                         a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+        auto det3 = [](const real(&m)[3][3]) {
+            return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                   m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                   m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+        };
+        const real det = det3(a);
         if (std::abs(det) >= 1e-3) {
-            // Cramer's rule for (p_g, dp/dx, dp/dy).
+            // Cramer's rule for (p_g, dp/dx, dp/dy): column c of a replaced by f.
             auto col = [&](int c) {
                 real m[3][3];
                 for (int r = 0; r < 3; ++r)
                     for (int k = 0; k < 3; ++k)
                         m[r][k] = k == c ? f[r] : a[r][k];
-                return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-                       m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-                       m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+                return det3(m);
             };
             const real pg = col(0) / det, dpdx = col(1) / det, dpdy = col(2) / det;
             pb = pg + (x[b] - gx) * dpdx + (y[b] - gy) * dpdy;
