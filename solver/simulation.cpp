@@ -51,7 +51,9 @@ Simulation::Simulation(SceneSpec scene)
     ctx_.inv_2g_hswl = g > 0 ? 1 / (2 * g * built_.still_water_level) : 0;
     for (const PhaseSpec& ph : scene_.phases) {
         const TaitEos eos{ph.rho0, ph.c0, ph.gamma};
-        ctx_.phases.push_back({ph.rho0, ph.c0, 1 / eos.B(), 1 / ph.gamma, ph.nu});
+        PhaseConstants& pc = ctx_.phases.emplace_back(
+            PhaseConstants{ph.rho0, ph.c0, 1 / eos.B(), 1 / ph.gamma, ph.nu, {}});
+        set_hydro_series(pc, ph.gamma);
         PhaseRheology rh;
         rh.non_newtonian = ph.non_newtonian();
         rh.hbp = {ph.mu0, ph.n, ph.m, ph.eta_max};

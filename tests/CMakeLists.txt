@@ -4,7 +4,7 @@ include(Catch)
 add_executable(sedisph_tests test_main.cpp test_kernels.cpp test_cell_grid.cpp
                test_eos_integrator.cpp test_operators.cpp test_scene_reader.cpp
                test_checkpoint.cpp test_fuzz_regressions.cpp test_rheology.cpp
-               test_pair_loops.cpp test_mdbc.cpp)
+               test_pair_loops.cpp test_mdbc.cpp test_density_diffusion.cpp)
 target_link_libraries(sedisph_tests PRIVATE sedisph_io Catch2::Catch2)
 # The post reader's fuzz regressions (test_fuzz_regressions.cpp).
 target_link_libraries(sedisph_tests PRIVATE sedisph_post)
@@ -59,7 +59,7 @@ add_test(NAME "sweep: 2-run sweep writes sweep.csv, sweep.md and pareto.png"
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_run run)
 
 # Stability at the extremes (docs/stability.md): one coarse, short run per row.
-foreach(_row dx_a8 cfl_0.05 cfl_0.5 cfl_1.0 c0_5x c0_40x still_tank_10k leaves_domain
+foreach(_row dx_a8 cfl_0.05 cfl_0.5 cfl_1.0 c0_5x c0_40x still_tank_10k still_tank_100k leaves_domain
         cfl_1.5_rejected dt_floor_fault density_ratio_1.0 density_ratio_1.95 density_ratio_2.5
         density_ratio_3.0 hbp_n_0.2 hbp_n_1.5 hbp_m_1 hbp_m_1000 hbp_eta_max_1e2 hbp_eta_max_1e6
         hbp_eta_max_1e6_dt_floor slope_c0 slope_c0.5 slope_c1.02 slope_c1.22
