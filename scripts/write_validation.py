@@ -126,6 +126,36 @@ starts dx/2 from the wall line, where the force is 2A) that slosh for seconds: t
 spurious speeds are two orders of magnitude larger. Placing the first fluid row at the
 repulsive force's equilibrium distance is the obvious next improvement.
 
+## Wall density: continuity (DBC) against extrapolated (mDBC)
+
+`boundary.wall_density` (docs/scene-format.md). With `continuity` (the default, DBC) a
+dynamic wall particle's density is integrated from the fluid around it and never falls
+below rho0, so after an impact, or under a thin fast layer whose pressure is ~0, the walls
+push the fluid away. With `extrapolated` (mDBC, English et al. 2022) each wall particle
+takes the fluid pressure at its ghost node, extrapolated back to it (solver/simulation.cpp
+`mdbc_walls`; unit tests: a linear pressure field is reproduced at the walls to 1e-9).
+Measured on 2026-12-15 at `7634e29` (same machine, runs side by side, `--threads 1`):
+
+| case | measure | continuity (DBC) | extrapolated (mDBC) |
+|---|---|---|---|
+| hydrostatic tank, 2 s (`cases/hydrostatic`) | bottom-row pressure against rho0 g (H - y) | 4871.7 against 4808.0 Pa (+1.3 %) | 4871.8 against 4805.0 Pa (+1.4 %) |
+| | kinetic energy at 2 s; max speed | 0.0055 J/m; 0.020 m/s | 0.0074 J/m; 0.021 m/s |
+| Lobovsky dam break, H/30, to 1.25 s | fluid's distance from the downstream wall line (median over 20-100 mm) at 1.25 s | **1.64 dx** | **0.47 dx** (the lattice's 0.5 dx) |
+| | lowest fluid above the bed (median over x = 0.35-1.45 m) | **1.69 dx** | **0.46 dx** |
+| | mean p* over t* in [4, 6] at 3 / 15 / 30 / 80 mm, probes dx/2 inside (experiment, quasi-static: 0.65 / 0.65 / 0.59 / 0.53) | 0.465 / 0.525 / 0.529 / 0.356 | 0.580 / 0.549 / 0.508 / 0.407 |
+| granular collapse, l0/20 and l0/40 (`cases/granular_collapse_lajeunesse`, method's law) | run-out (L - l0)/(l0 a); published 1.2a-1.8a | 2.21a, 2.90a | 1.97a, 2.24a |
+| | time of the kinetic-energy peak; at rest (KE < 1 % of peak) by | 0.16 s; 0.40 s | 0.08 s; 0.33 s |
+| the same with mu(I) friction (`scene_mu_i.toml`) | run-out | 1.91a, 2.38a | **1.49a, 1.59a** (inside the band) |
+| submerged landslide, dx = 0.04 m, 4 s | 99th-percentile gravel x at 4 s; peak mean gravel speed | 2.95 m; 0.99 m/s | 2.83 m; 0.73 m/s |
+
+The still tank is unchanged. Wherever the flow hits or runs along a wall the continuity
+walls hold the fluid ~1.2 spacings further off than the lattice (a gap that lowers the
+near-wall pressure the probes read and weakens the basal friction of a thin granular
+layer, whose friction acts through the wall pairs); mDBC removes it. The granular case
+uses mDBC since this measurement (its README); the dam breaks, the tank and the landslide
+keep continuity walls, with which their validation figures were made: switching them is a
+re-validation, not a default flip.
+
 ## Why h = 1.5 dx
 
 On a square lattice the SPH gradient of a linear field is exact up to the lattice sum
