@@ -7,10 +7,21 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 using namespace sedisph;
 
 int main(int argc, char** argv) {
+#if defined(__GLIBC__)
+    // Keep up to 256 MiB of freed heap instead of returning it to the kernel after every
+    // frame: each frame's VTK arrays and zlib buffers are freed and allocated again, and
+    // glibc's default (trim above 128 KiB) shrank the heap each time, a brk() whose TLB
+    // shoot-down costs more than the frame itself on a small run. Martin & Moyce at a/20:
+    // output 1.0-1.1 s -> 0.35 s of a 5.3-5.6 s run (docs/performance.md, "Output share").
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
     CLI::App app{"sedisph: 2D weakly-compressible SPH for water-sediment flows.\n"
                  "Scene format: docs/scene-format.md; run folder: docs/output-format.md."};
     app.set_version_flag("--version", "sedisph " + io::git_revision());
