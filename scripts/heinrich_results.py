@@ -16,7 +16,13 @@ Definitions (the case README repeats them):
               toe; grains thrown up into the water do not count);
   slide speed the speed of the gravel's centre of mass;
   stop time   the first time after the speed peak at which the centre-of-mass speed is
-              below 5 % of its peak and stays below it.
+              below 5 % of its peak and stays below it;
+  repose heap the deposit of least run-out a material of friction angle phi can form from
+              the gravel's area A (sum of m/rho0): a triangle between the 45-degree slope,
+              the bed and a surface at phi through the foot's corner region. Height H on
+              the slope from A = H^2 (cot phi - cot 45)/2; toe H (cot phi - 1) beyond the
+              foot; centre of mass H (cot phi - 2)/3 beyond it. Any deposit whose surface
+              is nowhere steeper than phi reaches at least that toe.
 """
 import csv
 import json
@@ -144,8 +150,34 @@ def analyse(run):
         if all(s < 0.05 * speeds[kpk] for s in speeds[k:]):
             stop = rows[k]["t"]
             break
+    # The deposit: the gravel's centre of mass at the end, and the repose heap (docstring).
+    x, y, v, ph, kind, m, pid = read(fr[-1][1])
+    g = (kind == 0) & (ph == 1)
+    rho_g, phi = gravel_material(run)
+    area = float(m[g].sum()) / rho_g
+    cot = 1 / math.tan(math.radians(phi))
+    h_heap = math.sqrt(2 * area / (cot - 1))
+    heap = dict(phi=phi, area=area, height=h_heap, toe=FOOT_X + h_heap * (cot - 1),
+                com=FOOT_X + h_heap * (cot - 2) / 3)
+    com_end = float((x[g] * m[g]).sum() / m[g].sum())
     return dict(run=run, dx=dx, summary=summ, rows=rows, waves=waves, surf=surf, iface=iface,
-                peak=rows[kpk], stop=stop)
+                peak=rows[kpk], stop=stop, heap=heap, com_end=com_end)
+
+
+def gravel_material(run):
+    """rho0 and friction angle [deg] of the second phase (the gravel) of a run's
+    scene.resolved.toml."""
+    phases, cur = [], None
+    for line in open(os.path.join(run, "scene.resolved.toml")):
+        line = line.split("#")[0].strip()
+        if line.startswith("["):
+            cur = {} if line == "[[phase]]" else None
+            if cur is not None:
+                phases.append(cur)
+        elif cur is not None and "=" in line:
+            k, val = (t.strip() for t in line.split("=", 1))
+            cur[k] = val
+    return float(phases[1]["rho0"]), float(phases[1]["friction_angle"])
 
 
 def humps(iface_pts, dx):
@@ -278,11 +310,19 @@ def main():
     stops = ref["stop"] is not None
     stop_txt = ("stopped (below 5 %% of the peak) from t = %g s" % ref["stop"] if stops
                 else "not stopped by the end of the run")
+    hp = ref["heap"]
+    # "At the foot": the deposit's centre of mass within half the wedge's width (0.33 m) of
+    # where the least-run-out heap puts it. The front cannot stop at the foot itself: even
+    # that heap's toe lies hp["toe"] - FOOT_X beyond it.
+    at_foot = ref["com_end"] - hp["com"] <= 0.325
     p(f"| the slide decelerates and stops at the foot of the slope | peak centre-of-mass speed "
       f"{pk['speed']:.2f} m/s at t = {pk['t']:g} s; at t = {last['t']:g} s {last['speed']:.3f} m/s, "
-      f"front at x = {last['front']:.2f} m (foot at {FOOT_X} m); "
-      f"{stop_txt} | "
-      f"{'decelerates and stops: yes; at the foot: ' + ('yes' if abs(last['front'] - FOOT_X) < 0.3 else 'no, %.2f m beyond it' % (last['front'] - FOOT_X)) if stops else 'no'} |")
+      f"front at x = {last['front']:.2f} m (foot at {FOOT_X} m), deposit's centre of mass at "
+      f"x = {ref['com_end']:.2f} m; {stop_txt}. The least run-out possible at phi = "
+      f"{hp['phi']:g} deg (the repose heap of the gravel's {hp['area']:.3f} m^2 against the "
+      f"slope: {hp['height']:.2f} m high on it) has its toe at x = {hp['toe']:.2f} m and its "
+      f"centre of mass at {hp['com']:.2f} m | "
+      f"{'decelerates and stops: yes; at the foot: ' + ('yes' if at_foot else 'no') + ', the deposit centre %.2f m and the front %.2f m beyond the heap' % (ref['com_end'] - hp['com'], last['front'] - hp['toe']) if stops else 'no'} |")
     p()
     p("### Water surface: trough and crest (reference run)")
     p()
@@ -297,8 +337,8 @@ def main():
     p()
     p("### Resolution study and yield-pressure sensitivity")
     p()
-    p("| run | dx [m] | end [s] | particles | steps | wall time | particle-steps/s | trough at 0.4 s [cm] / x [m] | trough at 0.8 s [cm] / x [m] | front at 0.4 / 0.8 s [m] | peak slide speed [m/s] | stop time [s] | front at the end [m] |")
-    p("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    p("| run | dx [m] | end [s] | particles | steps | wall time | particle-steps/s | trough at 0.4 s [cm] / x [m] | trough at 0.8 s [cm] / x [m] | front at 0.4 / 0.8 s [m] | peak slide speed [m/s] | stop time [s] | front at the end [m] | deposit centre at the end [m] (repose heap) |")
+    p("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for a in sorted(A, key=lambda a: (-a["dx"], a["run"])):
         s = a["summary"]
         w4 = min(a["waves"], key=lambda w: abs(w["t"] - 0.4))
@@ -316,7 +356,8 @@ def main():
           f"| {s.get('particle_steps_per_second', float('nan')):.3g} "
           f"| {w4['trough'] * 100:.1f} / {w4['x_trough']:.2f} | {w8['trough'] * 100:.1f} / {w8['x_trough']:.2f} "
           f"| {f4:.2f} / {f8:.2f} | {peak} | {stop} "
-          f"| {a['rows'][-1]['front']:.2f} |")
+          f"| {a['rows'][-1]['front']:.2f} "
+          f"| {'-' if short else '%.2f (%.2f)' % (a['com_end'], a['heap']['com'])} |")
     p()
     p(f"Machine: {os.uname().nodename}, {os.cpu_count()} cores; threads and end time as in each run's summary.json.")
 

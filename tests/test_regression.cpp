@@ -356,7 +356,8 @@ TEST_CASE("submerged landslide: the paper's findings (coarse)", "[regression][la
     // facts of method.md §8 this asserts those the coarse run reproduces
     // (cases/submerged_landslide_heinrich/README.md lists all, at both resolutions): the
     // downslope part of the wedge moves first; a trough forms above the slide and a
-    // crest ahead of it; the slide accelerates, then decelerates and comes to rest.
+    // crest ahead of it; the slide accelerates, then decelerates and comes to rest at the
+    // foot of the slope (its deposit's centre of mass near the least-run-out heap's).
     const io::LoadedScene scene = load("submerged_landslide_heinrich", {"discretisation.dx=0.04"});
     Simulation sim(scene.spec);
     const real dx = scene.spec.dx, still = 1.6;
@@ -373,7 +374,7 @@ TEST_CASE("submerged landslide: the paper's findings (coarse)", "[regression][la
             s_mean += s0[P.id[i]];
         }
     s_mean /= static_cast<real>(s0.size());
-    real peak_speed = 0, peak_t = 0, speed = 0, front = 0;
+    real peak_speed = 0, peak_t = 0, speed = 0, front = 0, com_x = 0, area = 0;
     for (int frame = 1; frame <= 40; ++frame) {
         const real t = 0.1 * frame;
         while (sim.time() < t - 1e-12)
@@ -381,13 +382,14 @@ TEST_CASE("submerged landslide: the paper's findings (coarse)", "[regression][la
         REQUIRE(!sim.check_state());
         // Gravel: centre-of-mass speed, the toe's position (the furthest grain within
         // 2.7 dx of the slope or bed: grains thrown up into the water do not count).
-        real m = 0, px = 0, py = 0;
+        real m = 0, px = 0, py = 0, mx = 0;
         std::vector<std::pair<real, real>> by_speed; // (speed, starting s)
         front = 0;
         for (std::size_t i = 0; i < P.size(); ++i) {
             if (P.kind[i] != Kind::fluid || P.phase[i] != 1)
                 continue;
             m += P.m[i];
+            mx += P.m[i] * P.x[i];
             px += P.m[i] * P.vx[i];
             py += P.m[i] * P.vy[i];
             if (P.y[i] - bed(P.x[i]) < 2.7 * dx)
@@ -395,6 +397,8 @@ TEST_CASE("submerged landslide: the paper's findings (coarse)", "[regression][la
             by_speed.emplace_back(std::hypot(P.vx[i], P.vy[i]), s0[P.id[i]]);
         }
         speed = std::hypot(px, py) / m;
+        com_x = mx / m;
+        area = m / scene.spec.phases[1].rho0;
         if (speed > peak_speed) {
             peak_speed = speed;
             peak_t = t;
@@ -447,18 +451,29 @@ TEST_CASE("submerged landslide: the paper's findings (coarse)", "[regression][la
             CHECK(x_crest > x_trough);
         }
     }
+    // The repose heap (README, scripts/heinrich_results.py): the least run-out the gravel's
+    // area can have at its friction angle, a triangle on the 45-degree slope with its
+    // surface at phi; its centre of mass lies H (cot phi - 2)/3 beyond the foot.
+    const real cot_phi = 1 / std::tan(scene.spec.phases[1].friction_angle * pi / 180);
+    const real h_heap = std::sqrt(2 * area / (cot_phi - 1));
+    const real heap_com = 1.6 + h_heap * (cot_phi - 2) / 3;
     INFO("peak centre-of-mass speed " << peak_speed << " m/s at t = " << peak_t << " s; at 4 s "
-                                      << speed << " m/s, front at x = " << front);
-    // It accelerates down the slope for more than a second (measured peak 0.9 m/s at
-    // 1.85 s), then decelerates on the bed and comes to rest: below 10 % of the peak at
-    // 4 s (measured 4 %).
+                                      << speed << " m/s, front at x = " << front
+                                      << ", centre of mass at x = " << com_x << " (repose heap "
+                                      << heap_com << ")");
+    // It accelerates down the slope for more than a second (measured peak 0.76 m/s at
+    // 1.5 s), then decelerates on the bed and comes to rest: below 10 % of the peak at
+    // 4 s (measured 2 %).
     CHECK(peak_t > 1.0);
     CHECK(peak_t < 3.0);
     CHECK(speed < 0.1 * peak_speed);
-    // It leaves the slope and rests on the bed, before the far wall (measured x = 3.0 m;
-    // the paper says at the foot, x = 1.6 m: README).
+    // It leaves the slope and rests on the bed, before the far wall (measured x = 2.99 m).
     CHECK(front > 1.6);
     CHECK(front < 3.8);
+    // Its mass stops at the foot: the deposit's centre of mass within half the wedge's
+    // width (0.325 m) of the repose heap's (measured 1.74 m against 1.68 m; with the
+    // continuity walls of before mDBC, 2.06 m, which fails).
+    CHECK(com_x - heap_com < 0.325);
 }
 
 TEST_CASE("frictional slope: a layer holds when sin(phi) > tan(slope) and slides otherwise",
