@@ -85,6 +85,31 @@ for n in res:
                   f"within 10 %" + (f" (outside at T = {', '.join(f'{t:.2f}' for t in bad)})"
                                     if bad else ""))
 print("**Reading.** " + "; ".join(within) + ".")
+# Diagnostic, not part of the verdict: the constant time offset dT that minimises the
+# largest relative error over T <= 3 (a delayed release would show as such an offset;
+# a wrong front speed would not be removed by one). Searched on a 0.01 grid in [0, 0.5].
+t_scale = (2 * 9.81 / 0.05715) ** 0.5  # T per second
+shifts = []
+for n in res:
+    best = None
+    for dT in np.arange(0.0, 0.501, 0.01):
+        e = [abs(np.interp(T - dT, *curves[n]) - Z) / Z for T, Z in ref if T <= 3]
+        if best is None or max(e) < best[1]:
+            best = (dT, max(e), sum(e) / len(e))
+    shifts.append(best)
+text = "; ".join(f"a/{n}: dT = {b[0]:.2f} ({1000 * b[0] / t_scale:.1f} ms), then max "
+                 f"{100 * b[1]:.1f} %, mean {100 * b[2]:.1f} %" for n, b in zip(res, shifts))
+ms = [1000 * b[0] / t_scale for b in shifts]
+verdict = (f"An offset of {min(ms):.0f}-{max(ms):.0f} ms brings every point within 10 %: the SPH "
+           "front advances at the experiment's speed and is ahead by a fixed time, the "
+           "signature of a release that was not instantaneous rather than of a wrong front "
+           "speed." if all(b[1] <= 0.10 for b in shifts) else
+           "No single offset brings every point within 10 %, so the difference is not only a "
+           "delayed start.")
+print()
+print("**Diagnostic (not applied to the figures or the verdict).** The run's front delayed by "
+      "the constant offset that fits best (largest relative error over T <= 3): " + text +
+      ". " + verdict)
 print("""
 The SPH front runs ahead of the experiment early in the collapse (0.8 < T < 2) and comes
 closer afterwards. A simulated front ahead of Martin & Moyce's data at early times is
@@ -147,14 +172,19 @@ Measured on 2026-12-15 at `7634e29` (same machine, runs side by side, `--threads
 | | time of the kinetic-energy peak; at rest (KE < 1 % of peak) by | 0.16 s; 0.40 s | 0.08 s; 0.33 s |
 | the same with mu(I) friction (`scene_mu_i.toml`) | run-out | 1.91a, 2.38a | **1.49a, 1.59a** (inside the band) |
 | submerged landslide, dx = 0.04 m, 4 s | 99th-percentile gravel x at 4 s; peak mean gravel speed | 2.95 m; 0.99 m/s | 2.83 m; 0.73 m/s |
+| Martin & Moyce dam break, a/20 and a/40 (measured at `a41cd31`) | max relative error of the front Z over Martin & Moyce's points | 14.0 %, 16.6 % | 13.7 %, 16.4 % |
 
 The still tank is unchanged. Wherever the flow hits or runs along a wall the continuity
 walls hold the fluid ~1.2 spacings further off than the lattice (a gap that lowers the
 near-wall pressure the probes read and weakens the basal friction of a thin granular
-layer, whose friction acts through the wall pairs); mDBC removes it. The granular case
-uses mDBC since this measurement (its README); the dam breaks, the tank and the landslide
-keep continuity walls, with which their validation figures were made: switching them is a
-re-validation, not a default flip.
+layer, whose friction acts through the wall pairs); mDBC removes it. The scene default
+stays `continuity` (every scene that does not ask for mDBC runs as before); the cases where
+a wall's pressure or friction is measured use mDBC, each re-validated on it: the granular
+collapse (its README), the Lobovsky dam break (docs/validation-lobovsky.md: lower error at
+three of four sensors at its spacing, a later impact) and the submerged landslide (its
+README: the deposit now comes to rest at the foot of the slope). The Martin & Moyce front
+and the still tank hardly change (rows above) and keep continuity walls, with which their
+figures here were made.
 
 ## Why h = 1.5 dx
 
