@@ -62,7 +62,7 @@ add_test(NAME "sweep: 2-run sweep writes sweep.csv, sweep.md and pareto.png"
 foreach(_row dx_a8 cfl_0.05 cfl_0.5 cfl_1.0 c0_5x c0_40x still_tank_10k still_tank_100k leaves_domain
         cfl_1.5_rejected dt_floor_fault density_ratio_1.0 density_ratio_1.95 density_ratio_2.5
         density_ratio_3.0 hbp_n_0.2 hbp_n_1.5 hbp_m_1 hbp_m_1000 hbp_eta_max_1e2 hbp_eta_max_1e6
-        hbp_eta_max_1e6_dt_floor slope_c0 slope_c0.5 slope_c1.02 slope_c1.22
+        hbp_eta_max_1e6_dt_floor slope_c0 slope_c0.5 slope_c0.8 slope_c1.02 slope_c1.22
         dt_floor_output_sliver)
   add_test(NAME "stability: ${_row}"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stability/stability.sh $<TARGET_FILE:sedisph>

@@ -9,7 +9,7 @@
 #        density_ratio_1.0 | density_ratio_1.95 | density_ratio_2.5 | density_ratio_3.0 |
 #        hbp_n_0.2 | hbp_n_1.5 | hbp_m_1 | hbp_m_1000 | hbp_eta_max_1e2 | hbp_eta_max_1e6 |
 #        hbp_eta_max_1e6_dt_floor | slope_c0 | slope_c0.5 | slope_c1.02 | slope_c1.22 |
-#        slope_c0.8 (script only, H/20) | dt_floor_output_sliver
+#        slope_c0.8 (H/20, ~2.5 min) | dt_floor_output_sliver
 set -euo pipefail
 bin=$1 src=$2 work=$3 row=$4
 post=$(dirname "$bin")/sedisph-post
