@@ -3,7 +3,7 @@
 # two resolutions and its sensitivity to mu0, m, eta_max, phi, the viscous form and the pair
 # mean (coarse), the mu(I) variant (scene_mu_i.toml) at both resolutions, then results.md
 # and the static-core figure. --reuse keeps run folders that already hold a summary.json.
-# About 35 minutes on 2 cores without --reuse (the l0/40 run alone ~25); --no-fine skips it.
+# About 50 minutes on 2 cores without --reuse (each l0/40 run ~12-25); --no-fine skips them.
 #   scripts/granular_study.sh [--reuse] [--no-fine]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -38,6 +38,9 @@ scene=$SCENE_MU_I run coarse_mu_i "${coarse[@]}"
 scene=$SCENE_MU_I run coarse_mu_i_arithmetic "${coarse[@]}" --set physics.viscosity_average=arithmetic
 if [[ $fine == yes ]]; then
     run fine --set time.end=0.5
+    # The other reading of the paper's ambiguous mu0 ("0.1/5"), at the fine spacing too:
+    # with it the method's own law lands in the published band (README).
+    run fine_mu0_1.5 --set time.end=0.5 --set "phase[0].mu0=1.5"
     scene=$SCENE_MU_I run fine_mu_i --set time.end=0.5
 fi
 for r in "$OUT"/*/; do
