@@ -71,11 +71,13 @@ export OMP_NUM_THREADS=$THREADS
 $PY "$OUT/pysph_db.py" $DX $STEPS0 "$OUT" > /dev/null 2> "$OUT/pysph_warmup.log"
 
 # SediSPH: Lobovsky's dam break (0.6 m x 0.3 m column) at dx = 0.0019: 49,928 fluid
-# particles; 0.01 s (~620 steps); frames at the start and the end only.
+# particles; 0.01 s (~620 steps); frames at the start and the end only. Continuity walls
+# (DBC), as when the figures of docs/performance.md were measured: the case itself uses
+# mDBC walls since 2026-12-15, which cost 4-7 % more per step (docs/performance.md).
 sedisph_run() { # $1 threads, $2 run folder
     "$BUILD/bin/sedisph" run cases/dambreak_lobovsky/scene.toml -o "$2" --overwrite -q \
         --threads "$1" --set discretisation.dx=0.0019 --set time.end=0.01 \
-        --set time.output_interval=0.01
+        --set time.output_interval=0.01 --set boundary.wall_density=continuity
 }
 
 for rep in $(seq 1 "$REPEAT"); do
@@ -146,7 +148,8 @@ import json, resource, subprocess, sys
 b, end, out = sys.argv[1:4]
 subprocess.run([b, "run", "cases/dambreak_lobovsky/scene.toml", "-o", out, "--overwrite", "-q",
                 "--threads", "1", "--set", "discretisation.dx=0.0019", "--set", f"time.end={end}",
-                "--set", f"time.output_interval={end}"], check=True)
+                "--set", f"time.output_interval={end}", "--set", "boundary.wall_density=continuity"],
+               check=True)
 u = resource.getrusage(resource.RUSAGE_CHILDREN).ru_utime
 print(u, json.load(open(out + "/summary.json"))["steps"])
 PYEOF
