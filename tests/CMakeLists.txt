@@ -68,6 +68,10 @@ foreach(_row dx_a8 cfl_0.05 cfl_0.5 cfl_1.0 c0_5x c0_40x still_tank_10k still_ta
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stability/stability.sh $<TARGET_FILE:sedisph>
                    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/stability ${_row})
 endforeach()
+# The two longest rows (~180 s and ~70 s on one core): a fresh clone has no timing data,
+# so without a cost ctest -j2 starts them last and they run alone at the end.
+set_tests_properties("stability: slope_c0.8" PROPERTIES COST 180)
+set_tests_properties("stability: still_tank_100k" PROPERTIES COST 70)
 
 # sedisph-post compare RUN --case CASE: the comparisons of cases/NAME/expect.toml.
 add_test(NAME "cli: compare --case runs a case's expect.toml comparisons"
