@@ -29,6 +29,7 @@ import json
 import math
 import os
 import sys
+import tomllib
 import xml.etree.ElementTree as ET
 
 import matplotlib
@@ -167,17 +168,9 @@ def analyse(run):
 def gravel_material(run):
     """rho0 and friction angle [deg] of the second phase (the gravel) of a run's
     scene.resolved.toml."""
-    phases, cur = [], None
-    for line in open(os.path.join(run, "scene.resolved.toml")):
-        line = line.split("#")[0].strip()
-        if line.startswith("["):
-            cur = {} if line == "[[phase]]" else None
-            if cur is not None:
-                phases.append(cur)
-        elif cur is not None and "=" in line:
-            k, val = (t.strip() for t in line.split("=", 1))
-            cur[k] = val
-    return float(phases[1]["rho0"]), float(phases[1]["friction_angle"])
+    with open(os.path.join(run, "scene.resolved.toml"), "rb") as f:
+        gravel = tomllib.load(f)["phase"][1]
+    return float(gravel["rho0"]), float(gravel["friction_angle"])
 
 
 def humps(iface_pts, dx):

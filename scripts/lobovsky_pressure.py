@@ -33,6 +33,7 @@ import json
 import math
 import os
 import sys
+import tomllib
 
 import numpy as np
 
@@ -153,11 +154,8 @@ def prepare(run, dx, outdir):
 
 def wall_density(run):
     """How the run's dynamic walls take their density (boundary.wall_density), as words."""
-    value = "continuity"
-    for line in open(os.path.join(run, "scene.resolved.toml")):
-        k, _, v = line.split("#")[0].partition("=")
-        if k.strip() == "wall_density":
-            value = v.strip().strip('"')
+    with open(os.path.join(run, "scene.resolved.toml"), "rb") as f:
+        value = tomllib.load(f).get("boundary", {}).get("wall_density", "continuity")
     return {"continuity": "continuity wall density (DBC),",
             "extrapolated": "extrapolated wall pressure (mDBC, `boundary.wall_density = "
                             "\"extrapolated\"`),"}.get(value, value + " wall density,")
@@ -345,11 +343,11 @@ def report(outdir, rev, machine, res):
         t, p, _ = sph(run, "1")
         ti, pi, _ = sph(run, "1", "_inner")
         lines.append("H/%d %.2f at dx/2 and %.2f at 2h" % (n, mean_in(t, p), mean_in(ti, pi)))
-    gaps = []
+    gaps, side_gaps = [], []
     for n, run in runs.items():
         tg, side, bed = wall_gap(run, H / n)
         gaps.append("H/%d at t* = %.2f: %.1f dx from the wall line, lowest %.1f dx above the bed" % (n, tg, side, bed))
-    side_gaps = [wall_gap(run, H / n)[1] for n, run in runs.items()]
+        side_gaps.append(side)
     if max(side_gaps) > 1.0:
         near = ("Next to the dynamic wall the SPH fluid pressure is lower than a few spacings "
                 "inside, and the fluid keeps a gap to the wall particles")
