@@ -94,8 +94,6 @@ def nearest(series, t):
 
 def analyse(run):
     summ = json.load(open(os.path.join(run, "summary.json")))
-    res = json.load(open(os.path.join(run, "resolved_dx.json"))) if os.path.exists(
-        os.path.join(run, "resolved_dx.json")) else None
     fr = frames(run)
     x, y, v, ph, kind, m, pid = read(fr[0][1])
     dx = float(summ.get("dx", 0)) if "dx" in summ else None
