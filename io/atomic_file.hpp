@@ -1,9 +1,18 @@
 // Files written whole or not at all: write to a temporary name beside the target, flush
 // it to disk, then rename over the target (rename is atomic on POSIX file systems).
+//
+// A CommitQueue moves the flush and the rename to a background thread, in the order the
+// files were committed: a run's frame, then the run.pvd that lists it, then the log line.
+// The run waits for the disk only when it reuses a temporary name still in the queue or
+// when it asks for everything to be done (before a checkpoint, at the end). A process
+// killed meanwhile leaves the last committed files as temporaries, never listed in a
+// run.pvd that is in place: the series on disk is always whole.
 #pragma once
 
 #include <filesystem>
 #include <functional>
+#include <memory>
+#include <stdexcept>
 #include <string>
 
 namespace sedisph::io {
@@ -13,12 +22,40 @@ struct WriteError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+/// Flushes temporaries to disk and renames them over their targets on one background
+/// thread, first committed first done. After a failure every later commit is dropped (its
+/// temporary removed), so no file is put in place after one that could not be.
+class CommitQueue {
+  public:
+    CommitQueue();
+    /// Finishes the queued commits (their errors are lost: call wait() first).
+    ~CommitQueue();
+    CommitQueue(const CommitQueue&) = delete;
+    CommitQueue& operator=(const CommitQueue&) = delete;
+
+    /// Queue "flush tmp, rename it to target". Throws the WriteError of an earlier
+    /// commit that failed, once, instead of queueing.
+    void commit(const std::filesystem::path& tmp, const std::filesystem::path& target);
+    /// Block until tmp is no longer queued (before a temporary name is written again).
+    void wait_for(const std::filesystem::path& tmp);
+    /// Block until every commit is done; throws the first failure, once.
+    void wait();
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
 /// Call write(tmp_path) to produce the file, then move it into place. On any failure
 /// the temporary is removed, the target is left as it was, and WriteError is thrown.
+/// With a queue the flush and rename happen on its thread (a failure there is thrown by
+/// a later call of the queue).
 void write_atomically(const std::filesystem::path& target,
-                      const std::function<void(const std::filesystem::path&)>& write);
+                      const std::function<void(const std::filesystem::path&)>& write,
+                      CommitQueue* queue = nullptr);
 
 /// The same for a text.
-void write_text_atomically(const std::filesystem::path& target, const std::string& text);
+void write_text_atomically(const std::filesystem::path& target, const std::string& text,
+                           CommitQueue* queue = nullptr);
 
 } // namespace sedisph::io

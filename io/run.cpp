@@ -233,13 +233,19 @@ int run_loop(Simulation& sim, const fs::path& dir, bool quiet, int threads, RunS
         c.schedule.wall_seconds = wall();
         return c;
     };
+    // Frames, run.pvd and log.csv are flushed and renamed into place on this queue's
+    // thread, in order, while the run goes on; a checkpoint (which names the frames
+    // written so far) and summary.json wait for it.
+    CommitQueue commits;
     double checkpoint_time = -1;
     auto save_checkpoint = [&](const Checkpoint& c) {
+        commits.wait();
         write_checkpoint(dir / checkpoint_name, c);
         checkpoint_time = c.time;
     };
     // The live state, written without a copy of it (the peak memory of a run).
     auto save_current = [&](const char* status) {
+        commits.wait();
         write_checkpoint(dir / checkpoint_name, make_checkpoint(status, false), sim.particles());
         checkpoint_time = sim.time();
     };
@@ -259,18 +265,26 @@ int run_loop(Simulation& sim, const fs::path& dir, bool quiet, int threads, RunS
             << num(d.max_speed) << "," << num(d.total_mass) << "," << num(d.min_density_ratio)
             << "," << num(d.max_density_ratio) << "," << num(wall()) << "\n";
         s.log += row.str();
-        write_text_atomically(dir / "log.csv", s.log);
+        write_text_atomically(dir / "log.csv", s.log, &commits);
     };
-    auto write_frame = [&] {
-        const auto t0 = clock_type::now();
-        char name[64];
-        std::snprintf(name, sizeof name, "frames/particles_%06zu.vtu", s.frames.size());
+    auto write_frame_file = [&](const std::string& name) {
         const Rates* rheology =
             sc.non_newtonian() || sc.multiphase() ? &sim.compute_rates() : nullptr;
         sim.release_step_scratch(); // the frame is the run's memory peak
-        write_vtu(dir / name, sim.particles(), sc, {sim.time(), sc.fields, sc.compress, rheology});
+        write_vtu(dir / name, sim.particles(), sc, {sim.time(), sc.fields, sc.compress, rheology},
+                  &commits);
+    };
+    auto write_frame = [&] {
+        const auto t0 = clock_type::now();
+        // The previous frame's files are in place before this one is written (they had a
+        // whole output interval): at most one frame is in flight, so the state kept for
+        // a fault (last_good) is never more than that one frame ahead of the disk.
+        commits.wait();
+        char name[64];
+        std::snprintf(name, sizeof name, "frames/particles_%06zu.vtu", s.frames.size());
+        write_frame_file(name);
         s.frames.emplace_back(sim.time(), name);
-        write_pvd(dir / "run.pvd", s.frames);
+        write_pvd(dir / "run.pvd", s.frames, &commits);
         s.output_seconds += std::chrono::duration<double>(clock_type::now() - t0).count();
     };
 
@@ -283,8 +297,14 @@ int run_loop(Simulation& sim, const fs::path& dir, bool quiet, int threads, RunS
             write_frame();
             write_log_line();
         } else {
-            write_pvd(dir / "run.pvd", s.frames);
-            write_text_atomically(dir / "log.csv", s.log);
+            // A checkpoint taken at a frame (that of a fault or a write error) lists that
+            // frame; if its file never reached the disk (its flush failed while the run
+            // went on), it is written again from the same state: the series has no hole.
+            if (!s.frames.empty() && s.frames.back().first == sim.time() &&
+                !fs::exists(dir / s.frames.back().second))
+                write_frame_file(s.frames.back().second);
+            write_pvd(dir / "run.pvd", s.frames, &commits);
+            write_text_atomically(dir / "log.csv", s.log, &commits);
         }
         keep_last_good();
         const real interval = sc.output_interval;
@@ -389,6 +409,19 @@ int run_loop(Simulation& sim, const fs::path& dir, bool quiet, int threads, RunS
         status = "write_error";
         fault_message = e.what();
         code = exit_io;
+    }
+    // However the run ended, what was committed is in place (or its failure reported)
+    // before a checkpoint or summary.json is written.
+    try {
+        commits.wait();
+    } catch (const WriteError& e) {
+        if (code == exit_fault) {
+            fault_message += std::string("; then: ") + e.what();
+        } else {
+            status = "write_error";
+            fault_message = e.what();
+            code = exit_io;
+        }
     }
     if (code == exit_fault || code == exit_io) {
         last_good.status = status;

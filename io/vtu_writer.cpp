@@ -66,7 +66,7 @@ std::string number(double v) {
 } // namespace
 
 void write_vtu(const fs::path& path, const Particles& P, const SceneSpec& scene,
-               const FrameInfo& info) {
+               const FrameInfo& info, CommitQueue* queue) {
     const auto n = static_cast<vtkIdType>(P.size());
     vtkNew<vtkUnstructuredGrid> grid;
 
@@ -174,41 +174,46 @@ void write_vtu(const fs::path& path, const Particles& P, const SceneSpec& scene,
         fd->AddArray(rho0);
     }
 
-    write_atomically(path, [&](const fs::path& tmp) {
-        vtkNew<vtkXMLUnstructuredGridWriter> w;
-        w->SetFileName(tmp.c_str());
-        w->SetInputData(grid);
-        w->SetDataModeToAppended();
-        w->EncodeAppendedDataOff();
-        w->SetHeaderTypeToUInt64();
-        if (info.compress) {
-            vtkNew<vtkZLibDataCompressor> z;
-            z->SetCompressionLevel(1); // fastest zlib level: output stays a small share of a run
-            w->SetCompressor(z);
-        } else {
-            w->SetCompressorTypeToNone();
-        }
-        // VTK reports a failed open or a full disk through its error code (Write() may
-        // still return 1) and its own log; the message here says it once, plainly.
-        const bool warn = vtkObject::GetGlobalWarningDisplay();
-        vtkObject::GlobalWarningDisplayOff();
-        errno = 0;
-        const int ok = w->Write();
-        const int err = errno;
-        const unsigned long code = w->GetErrorCode();
-        vtkObject::SetGlobalWarningDisplay(warn);
-        if (ok != 1 || code != vtkErrorCode::NoError) {
-            std::string what = "VTK error code " + std::to_string(code);
-            if (code == vtkErrorCode::OutOfDiskSpaceError)
-                what = "disk full";
-            else if (err != 0)
-                what = std::strerror(err);
-            throw WriteError("cannot write frame " + path.string() + ": " + what);
-        }
-    });
+    write_atomically(
+        path,
+        [&](const fs::path& tmp) {
+            vtkNew<vtkXMLUnstructuredGridWriter> w;
+            w->SetFileName(tmp.c_str());
+            w->SetInputData(grid);
+            w->SetDataModeToAppended();
+            w->EncodeAppendedDataOff();
+            w->SetHeaderTypeToUInt64();
+            if (info.compress) {
+                vtkNew<vtkZLibDataCompressor> z;
+                z->SetCompressionLevel(
+                    1); // fastest zlib level: output stays a small share of a run
+                w->SetCompressor(z);
+            } else {
+                w->SetCompressorTypeToNone();
+            }
+            // VTK reports a failed open or a full disk through its error code (Write() may
+            // still return 1) and its own log; the message here says it once, plainly.
+            const bool warn = vtkObject::GetGlobalWarningDisplay();
+            vtkObject::GlobalWarningDisplayOff();
+            errno = 0;
+            const int ok = w->Write();
+            const int err = errno;
+            const unsigned long code = w->GetErrorCode();
+            vtkObject::SetGlobalWarningDisplay(warn);
+            if (ok != 1 || code != vtkErrorCode::NoError) {
+                std::string what = "VTK error code " + std::to_string(code);
+                if (code == vtkErrorCode::OutOfDiskSpaceError)
+                    what = "disk full";
+                else if (err != 0)
+                    what = std::strerror(err);
+                throw WriteError("cannot write frame " + path.string() + ": " + what);
+            }
+        },
+        queue);
 }
 
-void write_pvd(const fs::path& path, const std::vector<std::pair<double, std::string>>& frames) {
+void write_pvd(const fs::path& path, const std::vector<std::pair<double, std::string>>& frames,
+               CommitQueue* queue) {
     std::ostringstream o;
     o << "<?xml version=\"1.0\"?>\n"
          "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
@@ -217,7 +222,7 @@ void write_pvd(const fs::path& path, const std::vector<std::pair<double, std::st
         o << "    <DataSet timestep=\"" << number(t) << "\" group=\"\" part=\"0\" file=\"" << file
           << "\"/>\n";
     o << "  </Collection>\n</VTKFile>\n";
-    write_text_atomically(path, o.str());
+    write_text_atomically(path, o.str(), queue);
 }
 
 } // namespace sedisph::io

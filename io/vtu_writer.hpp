@@ -10,6 +10,7 @@
 // phase_rho0 [kg/m^3].
 #pragma once
 
+#include "atomic_file.hpp"
 #include "solver/particles.hpp"
 #include "solver/scene.hpp"
 #include "solver/simulation.hpp"
@@ -29,13 +30,15 @@ struct FrameInfo {
     const Rates* rheology = nullptr;
 };
 
-/// Write a frame atomically (temporary name, then rename). Throws WriteError.
+/// Write a frame atomically (temporary name, then rename; with a queue, the flush and
+/// the rename are the queue's). Throws WriteError.
 void write_vtu(const std::filesystem::path& path, const Particles& P, const SceneSpec& scene,
-               const FrameInfo& info);
+               const FrameInfo& info, CommitQueue* queue = nullptr);
 
 /// A ParaView collection (.pvd) of frames (time, file relative to the .pvd), written
 /// atomically so that it always lists complete frames only.
 void write_pvd(const std::filesystem::path& path,
-               const std::vector<std::pair<double, std::string>>& frames);
+               const std::vector<std::pair<double, std::string>>& frames,
+               CommitQueue* queue = nullptr);
 
 } // namespace sedisph::io

@@ -50,6 +50,11 @@ set -e
 [[ $rc == 1 ]] || { echo "density fault: exit $rc, expected 1"; exit 1; }
 expect_fault "$work/dense" 5 "density ratio rho/rho0 above limits.max_density_ratio = 1.002: 1.002.* on particle id [0-9]* at (0.*) at t = 0.05 s"
 # The checkpoint is the last frame's state: resume reads it and meets the same fault.
+# That frame's file is removed first, as if its flush had failed after the run went on
+# (frames are flushed and renamed on a background thread): resume writes it again from
+# the checkpoint, byte for byte.
+last=$(sed -n 's/.*file="\([^"]*\)".*/\1/p' "$work/dense/run.pvd" | tail -n 1)
+mv "$work/dense/$last" "$work/dense_last_frame.vtu"
 set +e
 "$bin" resume "$work/dense" -q 2>"$work/err2.txt"
 rc=$?
@@ -57,6 +62,7 @@ set -e
 [[ $rc == 1 ]] || { echo "resume of a faulted run: exit $rc, expected 1"; cat "$work/err2.txt"; exit 1; }
 diff <(grep -o "on particle id [0-9]*" "$work/err.txt") <(grep -o "on particle id [0-9]*" "$work/err2.txt")
 frames_valid "$work/dense" 5
+cmp "$work/dense/$last" "$work/dense_last_frame.vtu" || { echo "resume did not rewrite $last as it was"; exit 1; }
 
 # 4. Density below limits.min_density_ratio.
 set +e
