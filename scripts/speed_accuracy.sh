@@ -25,6 +25,15 @@ if [[ $only == all || $only == fluid ]]; then
 $S sweep $MM "${mm[@]}" --vary discretisation.dx=0.0028575,0.001905,0.00142875 -o $OUT/mm_dx "${common[@]}"
 $S sweep $MM "${mm[@]}" --vary discretisation.dx=$a20 --vary "phase[0].c0_factor=5,10,20,40" -o $OUT/mm_c0 "${common[@]}"
 $S sweep $MM "${mm[@]}" --vary discretisation.dx=$a20 --vary time.cfl=0.1,0.2,0.3,0.4 -o $OUT/mm_cfl "${common[@]}"
+# What the c0 axis changes besides compressibility: the artificial viscosity's
+# nu ~ alpha h c0 / 8 grows with c0. alpha x c0 held fixed separates the two; the
+# method's physical viscosity (laminar + SPS, water's nu, no alpha) is the third row set.
+$S sweep $MM "${mm[@]}" --vary discretisation.dx=$a20 --vary "phase[0].c0_factor=10,40" \
+    --vary physics.alpha=0.005,0.02,0.08 -o $OUT/mm_c0_alpha "${common[@]}"
+mkdir -p $OUT/scenes
+sed '/^alpha *=/d; s/^viscosity = "artificial"/viscosity = "laminar_sps"/' $MM > $OUT/scenes/mm_laminar_sps.toml
+$S sweep $OUT/scenes/mm_laminar_sps.toml "${mm[@]}" --vary discretisation.dx=$a20 \
+    --vary "phase[0].c0_factor=10,40" --metrics "$(dirname $MM)" -o $OUT/mm_laminar_sps "${common[@]}"
 $S sweep $MM "${mm[@]}" --vary discretisation.dx=$a20 --vary discretisation.kernel=wendland_c2,cubic_spline \
     --vary discretisation.h_over_dx=1.3,1.5,2.0 -o $OUT/mm_kernel_h "${common[@]}"
 $S sweep $HS "${hs[@]}" --vary discretisation.dx=0.025,0.016666666666666666,0.0125 -o $OUT/hs_dx "${common[@]}"
@@ -33,7 +42,7 @@ $S sweep $HS "${hs[@]}" --vary discretisation.dx=$h20 --vary time.cfl=0.1,0.2,0.
 $S sweep $HS "${hs[@]}" --vary discretisation.dx=$h20 --vary discretisation.kernel=wendland_c2,cubic_spline \
     --vary discretisation.h_over_dx=1.3,1.5,2.0 -o $OUT/hs_kernel_h "${common[@]}"
 mkdir -p docs/figures
-for s in mm_dx mm_c0 mm_cfl mm_kernel_h hs_dx hs_c0 hs_cfl hs_kernel_h; do
+for s in mm_dx mm_c0 mm_c0_alpha mm_cfl mm_kernel_h hs_dx hs_c0 hs_cfl hs_kernel_h; do
     cp $OUT/$s/pareto.png docs/figures/pareto_$s.png
 done
 fi
