@@ -110,6 +110,44 @@ print()
 print("**Diagnostic (not applied to the figures or the verdict).** The run's front delayed by "
       "the constant offset that fits best (largest relative error over T <= 3): " + text +
       ". " + verdict)
+# How the lead changes with spacing (three or more resolutions: --fine).
+if len(res) >= 3:
+    mx = [max(abs(np.interp(T, *curves[n]) - Z) / Z for T, Z in ref if T <= 3) for n in res]
+    steps = ", ".join(f"{100 * (b - a):+.1f} points from a/{m} to a/{n}"
+                      for a, b, m, n in zip(mx, mx[1:], res, res[1:]))
+    shrinking = all(abs(b2 - b1) < abs(a2 - a1) for (a1, a2), (b1, b2) in
+                    zip(zip(mx, mx[1:]), zip(mx[1:], mx[2:])))
+    print()
+    print(f"**With refinement the front moves further ahead** (largest error over T <= 3: {steps}"
+          + ("; each halving of dx adds less, as a converging solution whose numerical "
+             "dissipation falls with h would" if shrinking else "") + ").")
+# The same front with other viscosities (validate_dambreak.sh runs them at a/20, a/40).
+print()
+print("**The viscosity sets how far ahead the front is.** The scene's artificial viscosity "
+      "acts as a kinematic viscosity nu ~ alpha h c0 / 8 (solver/models/viscosity.hpp), "
+      "hundreds of times water's. The same runs with water's own viscosity "
+      "(`viscosity = \"laminar_sps\"`, nu = 1e-6 m^2/s, no alpha: the method's model) and "
+      "with four times the scene's alpha:\n")
+print("| spacing | viscosity | nu at the scene's h and c0 [m^2/s] | max rel. error, T <= 3 | "
+      "points within 10 %, T <= 3 |")
+print("|---|---|---|---|---|")
+for n in [k for k in ("20", "40") if k in res]:
+    h = 1.5 * 0.05715 / int(n)
+    for tag, label, nu in [("", "artificial, alpha = 0.02 (the scene)", 0.02 * h * 25 / 8),
+                           ("_laminar_sps", "laminar + SPS, water's nu", 1e-6),
+                           ("_alpha0.08", "artificial, alpha = 0.08", 0.08 * h * 25 / 8)]:
+        c = read_csv(f"{out}/mm_a{n}{tag}/front.csv")
+        cur = (np.array([float(r["T"]) for r in c]), np.array([float(r["Z"]) for r in c]))
+        e = [abs(np.interp(T, *cur) - Z) / Z for T, Z in ref if T <= 3]
+        print(f"| a/{n} | {label} | {nu:.1e} | {100 * max(e):.1f} % | "
+              f"{sum(x <= 0.10 for x in e)} of {len(e)} |")
+print("""
+With water's viscosity the front is further ahead than with the scene's; enough artificial
+viscosity brings it closer to the experiment, and the alpha that does so halves its effect
+with every halving of dx (nu ~ h). Fitting Martin & Moyce through alpha would be fitting
+the experiment's release with numerical dissipation; the scene keeps the DualSPHysics-range
+alpha = 0.02 and the comparison above is reported as it is
+(docs/speed-accuracy.md, "What the c0 axis really changes", has the alpha x c0 sweep).""")
 print("""
 The SPH front runs ahead of the experiment early in the collapse (0.8 < T < 2) and comes
 closer afterwards. A simulated front ahead of Martin & Moyce's data at early times is
