@@ -37,10 +37,13 @@ bool wants(const FrameInfo& info, const char* name) {
 // Contiguous arrays are handed to VTK without a copy (save = 1: VTK never frees or
 // writes them; the writer only reads them, within write_vtu): at 1M particles the copies
 // were 30 bytes/particle of the run's peak memory (docs/performance.md, "Memory").
-vtkNew<vtkDoubleArray> scalar(const char* name, const std::vector<real>& v) {
+// (A template, so that the branch of the other precision is not compiled: the
+// SEDISPH_SINGLE_PRECISION build has float arrays, docs/performance.md.)
+template <class T>
+vtkNew<vtkDoubleArray> scalar(const char* name, const std::vector<T>& v) {
     vtkNew<vtkDoubleArray> a;
     a->SetName(name);
-    if constexpr (std::is_same_v<real, double>) {
+    if constexpr (std::is_same_v<T, double>) {
         a->SetArray(const_cast<double*>(v.data()), static_cast<vtkIdType>(v.size()), 1);
     } else {
         a->SetNumberOfValues(static_cast<vtkIdType>(v.size()));
