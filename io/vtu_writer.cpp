@@ -39,8 +39,7 @@ bool wants(const FrameInfo& info, const char* name) {
 // were 30 bytes/particle of the run's peak memory (docs/performance.md, "Memory").
 // (A template, so that the branch of the other precision is not compiled: the
 // SEDISPH_SINGLE_PRECISION build has float arrays, docs/performance.md.)
-template <class T>
-vtkNew<vtkDoubleArray> scalar(const char* name, const std::vector<T>& v) {
+template <class T> vtkNew<vtkDoubleArray> scalar(const char* name, const std::vector<T>& v) {
     vtkNew<vtkDoubleArray> a;
     a->SetName(name);
     if constexpr (std::is_same_v<T, double>) {

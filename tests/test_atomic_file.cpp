@@ -57,7 +57,7 @@ TEST_CASE("commit queue: files land whole, last write wins, no temporary left") 
     fs::remove_all(d);
 }
 
-TEST_CASE("commit queue: after a failed commit nothing later lands; the error is said once") {
+TEST_CASE("commit queue: after a failed commit nothing later lands, and the error is said once") {
     const fs::path d = fresh_dir("fail");
     {
         io::CommitQueue q;
