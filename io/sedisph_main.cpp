@@ -21,6 +21,13 @@ int main(int argc, char** argv) {
     // shoot-down costs more than the frame itself on a small run. Martin & Moyce at a/20:
     // output 1.0-1.1 s -> 0.35 s of a 5.3-5.6 s run (docs/performance.md, "Output share").
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    // Setting the trim threshold also switches off glibc's dynamic mmap threshold, so
+    // every block above 128 KiB (each particle array of a run of more than ~16,000
+    // particles, and the step's scratch) would be mmap'ed fresh, zero-filled page by page
+    // and unmapped when freed: the Lobovsky dam break (54,545 particles, 1 thread) ran
+    // 32 % slower with the trim setting alone. Blocks up to 32 MiB (glibc's ceiling for
+    // this threshold: 4M particles of doubles) come from the kept heap instead.
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
 #endif
     CLI::App app{"sedisph: 2D weakly-compressible SPH for water-sediment flows.\n"
                  "Scene format: docs/scene-format.md; run folder: docs/output-format.md."};
