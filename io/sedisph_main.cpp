@@ -23,10 +23,13 @@ int main(int argc, char** argv) {
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
     // Setting the trim threshold also switches off glibc's dynamic mmap threshold, so
     // every block above 128 KiB (each particle array of a run of more than ~16,000
-    // particles, and the step's scratch) would be mmap'ed fresh, zero-filled page by page
-    // and unmapped when freed: the Lobovsky dam break (54,545 particles, 1 thread) ran
-    // 32 % slower with the trim setting alone. Blocks up to 32 MiB (glibc's ceiling for
-    // this threshold: 4M particles of doubles) come from the kept heap instead.
+    // particles) would get its own mapping: page-aligned, every array at the same offset
+    // in its page, so that the force loop's dozen same-index streams (x[j], y[j], ... and
+    // the sums it writes to j) alias in the L1 sets and in the 4 KiB store-to-load check.
+    // The Lobovsky dam break (54,545 particles, 1 thread) ran 32 % slower so (and as slow
+    // with glibc's static 128 KiB threshold alone, no trim setting), with the same
+    // instructions and no more mmap calls per step. Blocks up to 32 MiB (glibc's ceiling
+    // for this threshold: 4M particles of doubles) come from the kept heap instead.
     mallopt(M_MMAP_THRESHOLD, 32 << 20);
 #endif
     CLI::App app{"sedisph: 2D weakly-compressible SPH for water-sediment flows.\n"
