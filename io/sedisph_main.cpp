@@ -25,7 +25,8 @@ int main(int argc, char** argv) {
     // every block above 128 KiB (each particle array of a run of more than ~16,000
     // particles) would get its own mapping: page-aligned, every array at the same offset
     // in its page, so that the force loop's dozen same-index streams (x[j], y[j], ... and
-    // the sums it writes to j) alias in the L1 sets and in the 4 KiB store-to-load check.
+    // the sums it writes to j) alias in the L1 sets and the 4 KiB store-to-load check
+    // (the likely mechanism; measured: the time, not the cause).
     // The Lobovsky dam break (54,545 particles, 1 thread) ran 32 % slower so (and as slow
     // with glibc's static 128 KiB threshold alone, no trim setting), with the same
     // instructions and no more mmap calls per step. Blocks up to 32 MiB (glibc's ceiling
