@@ -13,6 +13,7 @@
 // The scene is the dam-break physics (Wendland C2, h = 1.5 dx, artificial viscosity,
 // Fourtakas diffusion, dynamic walls, gravity) on a box of water twice as wide as deep,
 // hydrostatic at rest, so the particles stay where they are and the timing is steady.
+#include "io/allocator.hpp"
 #include "solver/parallel.hpp"
 #include "solver/simulation.hpp"
 
@@ -174,6 +175,7 @@ BENCHMARK(BM_Step)
     ->UseRealTime();
 
 int main(int argc, char** argv) {
+    io::configure_allocator(); // as sedisph does
     int threads = static_cast<int>(tbb::info::default_concurrency());
     std::vector<char*> args;
     for (int i = 0; i < argc; ++i) {

@@ -1,4 +1,5 @@
 // sedisph: the solver's command line. Subcommands: run, resume, check (docs/cli.md).
+#include "allocator.hpp"
 #include "run.hpp"
 #include "scene_reader.hpp"
 #include "solver/registry.hpp"
@@ -7,32 +8,11 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
 
 using namespace sedisph;
 
 int main(int argc, char** argv) {
-#if defined(__GLIBC__)
-    // Keep up to 256 MiB of freed heap instead of returning it to the kernel after every
-    // frame: each frame's VTK arrays and zlib buffers are freed and allocated again, and
-    // glibc's default (trim above 128 KiB) shrank the heap each time, a brk() whose TLB
-    // shoot-down costs more than the frame itself on a small run. Martin & Moyce at a/20:
-    // output 1.0-1.1 s -> 0.35 s of a 5.3-5.6 s run (docs/performance.md, "Output share").
-    mallopt(M_TRIM_THRESHOLD, 256 << 20);
-    // Setting the trim threshold also switches off glibc's dynamic mmap threshold, so
-    // every block above 128 KiB (each particle array of a run of more than ~16,000
-    // particles) would get its own mapping: page-aligned, every array at the same offset
-    // in its page, so that the force loop's dozen same-index streams (x[j], y[j], ... and
-    // the sums it writes to j) alias in the L1 sets and the 4 KiB store-to-load check
-    // (the likely mechanism; measured: the time, not the cause).
-    // The Lobovsky dam break (54,545 particles, 1 thread) ran 32 % slower so (and as slow
-    // with glibc's static 128 KiB threshold alone, no trim setting), with the same
-    // instructions and no more mmap calls per step. Blocks up to 32 MiB (glibc's ceiling
-    // for this threshold: 4M particles of doubles) come from the kept heap instead.
-    mallopt(M_MMAP_THRESHOLD, 32 << 20);
-#endif
+    io::configure_allocator();
     CLI::App app{"sedisph: 2D weakly-compressible SPH for water-sediment flows.\n"
                  "Scene format: docs/scene-format.md; run folder: docs/output-format.md."};
     app.set_version_flag("--version", "sedisph " + io::git_revision());
