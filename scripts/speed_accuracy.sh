@@ -30,10 +30,8 @@ $S sweep $MM "${mm[@]}" --vary discretisation.dx=$a20 --vary time.cfl=0.1,0.2,0.
 # method's physical viscosity (laminar + SPS, water's nu, no alpha) is the third row set.
 $S sweep $MM "${mm[@]}" --vary discretisation.dx=$a20 --vary "phase[0].c0_factor=10,40" \
     --vary physics.alpha=0.005,0.02,0.08 -o $OUT/mm_c0_alpha "${common[@]}"
-mkdir -p $OUT/scenes
-sed '/^alpha *=/d; s/^viscosity = "artificial"/viscosity = "laminar_sps"/' $MM > $OUT/scenes/mm_laminar_sps.toml
-$S sweep $OUT/scenes/mm_laminar_sps.toml "${mm[@]}" --vary discretisation.dx=$a20 \
-    --vary "phase[0].c0_factor=10,40" --metrics "$(dirname $MM)" -o $OUT/mm_laminar_sps "${common[@]}"
+$S sweep cases/dambreak_martin_moyce/scene_laminar_sps.toml "${mm[@]}" --vary discretisation.dx=$a20 \
+    --vary "phase[0].c0_factor=10,40" -o $OUT/mm_laminar_sps "${common[@]}"
 $S sweep $MM "${mm[@]}" --vary discretisation.dx=$a20 --vary discretisation.kernel=wendland_c2,cubic_spline \
     --vary discretisation.h_over_dx=1.3,1.5,2.0 -o $OUT/mm_kernel_h "${common[@]}"
 $S sweep $HS "${hs[@]}" --vary discretisation.dx=0.025,0.016666666666666666,0.0125 -o $OUT/hs_dx "${common[@]}"

@@ -21,14 +21,12 @@ for n in "${res[@]}"; do
 done
 # The front with other viscosities, at a/20 and a/40: water's own (laminar + SPS, no
 # artificial viscosity: the method's model) and four times the scene's artificial alpha.
-sed '/^alpha *=/d; s/^viscosity = "artificial"/viscosity = "laminar_sps"/' \
-    cases/dambreak_martin_moyce/scene.toml > "$OUT/mm_laminar_sps.toml"
 for n in 20 40; do
     dx=$(/usr/bin/python3 -c "print(0.05715/$n)")
     for v in laminar_sps alpha0.08; do
         run=$OUT/mm_a${n}_$v
         if [[ $v == laminar_sps ]]; then
-            $BIN/sedisph run "$OUT/mm_laminar_sps.toml" -o "$run" --overwrite -q --set discretisation.dx="$dx"
+            $BIN/sedisph run cases/dambreak_martin_moyce/scene_laminar_sps.toml -o "$run" --overwrite -q --set discretisation.dx="$dx"
         else
             $BIN/sedisph run cases/dambreak_martin_moyce/scene.toml -o "$run" --overwrite -q \
                 --set discretisation.dx="$dx" --set physics.alpha=0.08
