@@ -19,6 +19,26 @@ for n in "${res[@]}"; do
     $BIN/sedisph-post -q compare --curve "$run/front.csv" --x-column T --y-column Z \
         --reference "$REF" --json "$run/front_metrics.json" > /dev/null
 done
+# Martin & Moyce's half-size column (a = 1.125 in, their Fig. 3), Froude-scaled from the
+# scene: lengths x 1/2, times and speeds x sqrt(1/2), dx = a/40. A solver without a length
+# scale of its own gives the same Z(T); the experiment's two sizes test whether its lag is
+# a fixed time (a release of given duration) or scales with sqrt(a/g) like the flow.
+mapfile -t half < <(/usr/bin/python3 - <<'PY'
+s, r = 0.5, 0.5 ** 0.5
+a = 0.05715 * s
+for k, v in [("domain.min", [-0.02 * s, -0.02 * s]), ("domain.max", [0.48 * s, 0.20 * s]),
+             ("discretisation.dx", a / 40), ("time.end", 0.2 * r),
+             ("time.output_interval", 0.005 * r), ("phase[0].max_speed", 2.5 * r),
+             ("fluid[0].box_max", [a, 2 * a]),
+             ("wall[0].points", [[0.0, 0.18 * s], [0.0, 0.0], [0.46 * s, 0.0], [0.46 * s, 0.18 * s]])]:
+    print("--set")
+    print(f"{k}={v!r}".replace("'", ""))
+PY
+)
+run=$OUT/mm_half_a40
+$BIN/sedisph run cases/dambreak_martin_moyce/scene.toml -o "$run" --overwrite -q "${half[@]}"
+$BIN/sedisph-post -q front "$run" --phase water --nondim martin-moyce --a 0.028575 \
+    -o "$run/front.csv"
 # The front with other viscosities, at a/20 and a/40: water's own (laminar + SPS, no
 # artificial viscosity: the method's model) and four times the scene's artificial alpha.
 for n in 20 40; do

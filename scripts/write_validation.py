@@ -87,15 +87,69 @@ text = "; ".join(f"a/{n}: dT = {b[0]:.2f} ({1000 * b[0] / t_scale:.1f} ms), then
                  f"{100 * b[1]:.1f} %, mean {100 * b[2]:.1f} %" for n, b in zip(res, shifts))
 ms = [1000 * b[0] / t_scale for b in shifts]
 verdict = (f"An offset of {min(ms):.0f}-{max(ms):.0f} ms brings every point within 10 %: the SPH "
-           "front advances at the experiment's speed and is ahead by a fixed time, the "
-           "signature of a release that was not instantaneous rather than of a wrong front "
-           "speed." if all(b[1] <= 0.10 for b in shifts) else
+           "front advances at the experiment's speed and is ahead by a nearly constant dT, so "
+           "the two differ in when the motion gets going, not in how fast the front runs." if all(b[1] <= 0.10 for b in shifts) else
            "No single offset brings every point within 10 %, so the difference is not only a "
            "delayed start.")
 print()
 print("**Diagnostic (not applied to the figures or the verdict).** The run's front delayed by "
       "the constant offset that fits best (largest relative error over T <= 3): " + text +
       ". " + verdict)
+# Martin & Moyce's two column sizes (Fig. 3 digitised by PySPH) against a lag of fixed
+# duration: a release that took the same time in seconds for both would put the half-size
+# column behind the full-size one by a further dT = t_lag (sqrt(2g/a_s) - sqrt(2g/a_l)).
+case = "cases/dambreak_martin_moyce/damBreak_MartinMoyce1952_Fig3_front_n2eq2_a"
+def tz(rows):
+    return (np.array([float(r["T"]) for r in rows]), np.array([float(r["Z"]) for r in rows]))
+big, small = tz(read_csv(case + "2.25in_PySPH.csv")), tz(read_csv(case + "1.125in_PySPH.csv"))
+half = tz(read_csv(f"{out}/mm_half_a40/front.csv"))
+lag = ms[res.index("40") if "40" in res else 0] / 1000
+extra = lag * ((2 * 9.81 / (0.05715 / 2)) ** 0.5 - t_scale)
+slope = np.gradient(big[1], big[0])
+print()
+print("**The experiment's two column sizes.** Martin & Moyce also ran a column "
+      "half as wide (a = 1.125 in, their Fig. 3, "
+      "`damBreak_MartinMoyce1952_Fig3_front_n2eq2_a1.125in_PySPH.csv`). If the lag fitted "
+      f"above were a release lasting a fixed time ({1000 * lag:.1f} ms, the a/40 value), the "
+      f"half-size column would trail the full-size one by a further dT = {extra:.3f}:\n")
+print("| T | Z, a = 1.125 in | Z, a = 2.25 in (Fig. 3, interpolated) | difference | "
+      f"expected from a fixed {1000 * lag:.1f} ms lag | SPH, half-size run | its error |")
+print("|---|---|---|---|---|---|---|")
+diffs, errs, gaps = [], [], []
+for T, Z in zip(*small):
+    if T > 3:
+        continue
+    zb = np.interp(T, *big)
+    zh = np.interp(T, *half)
+    diffs.append(Z - zb)
+    errs.append((zh - Z) / Z)
+    gaps.append(Z - zb + np.interp(T, big[0], slope) * extra)
+    print(f"| {T:.2f} | {Z:.2f} | {zb:.2f} | {Z - zb:+.2f} | {-np.interp(T, big[0], slope) * extra:+.2f}"
+          f" | {zh:.2f} | {100 * errs[-1]:+.1f} % |")
+grid = np.linspace(0.3, 3.5, 321)
+same = float(np.max(np.abs(np.interp(grid, *half) - np.interp(grid, *curves["40"])))) \
+    if "40" in res else float("nan")
+print()
+# How far two readings of the same column are apart: Table 2 against the digitised Fig. 3
+# (piecewise linear between its points, so this includes the interpolation error).
+read_err = max(abs(np.interp(T, *big) - Z) for T, Z in ref if big[0][0] <= T <= 3)
+clear = [T for (T, _), g in zip([p for p in zip(*small) if p[0] <= 3], gaps) if g > read_err]
+same_text = (f"to {same:.1e}" if same else
+             "exactly (largest difference over 0.3 <= T <= 3.5: 0)")
+print(f"The half-size column is not behind the full-size one ({min(diffs):+.2f} to "
+      f"{max(diffs):+.2f} in Z) where a fixed-duration release puts it lower by the column "
+      f"above. Two readings of the same full-size column (Table 2 and the digitised Fig. 3, "
+      f"interpolated) differ by up to {read_err:.2f}, so the test is decisive only where the "
+      f"gap exceeds that: at T = {', '.join(f'{t:.2f}' for t in clear) or 'none'}. "
+      "The evidence is against a release of fixed duration: whatever delays the "
+      "experiment's front looks Froude-scaled, part of the flow rather than of a timer; its "
+      "cause is not identified here. The SPH run at "
+      "the half size (the scene with lengths x 1/2, times and speeds x sqrt(1/2), "
+      f"dx = a/40: `validate_dambreak.sh`) has the same Z(T) as the full-size a/40 run "
+      f"{same_text}: the solver, like the experiment, has no length scale of its own. "
+      f"Against the half-size column's data it is within 10 % at "
+      f"{sum(abs(e) <= 0.10 for e in errs)} of {len(errs)} points with T <= 3 (largest "
+      f"error {100 * max(errs, key=abs):+.1f} %).")
 # How the lead changes with spacing (three or more resolutions: --fine).
 if len(res) >= 3:
     mx = [max(abs(np.interp(T, *curves[n]) - Z) / Z for T, Z in ref if T <= 3) for n in res]
@@ -131,7 +185,7 @@ print("""
 With water's viscosity the front is further ahead than with the scene's; enough artificial
 viscosity brings it closer to the experiment, and the alpha that does so halves its effect
 with every halving of dx (nu ~ h). Fitting Martin & Moyce through alpha would be fitting
-the experiment's release with numerical dissipation; the scene keeps the DualSPHysics-range
+the experiment's lag with numerical dissipation; the scene keeps the DualSPHysics-range
 alpha = 0.02 and the comparison above is reported as it is
 (docs/speed-accuracy.md, "What the c0 axis really changes", has the alpha x c0 sweep).""")
 print("""
@@ -139,8 +193,9 @@ The SPH front runs ahead of the experiment early in the collapse (0.8 < T < 2) a
 closer afterwards. A simulated front ahead of Martin & Moyce's data at early times is
 commonly reported for this experiment; the usual explanation is that the experimental
 column was released by removing a restraint in a finite time, which a simulation started
-from rest does not have. The issue's target "within 10 % of Martin & Moyce over T <= 3" is
-**not met** at these spacings (see the counts above); no time shift or tuning is applied
+from rest does not have. The experiment's two column sizes do not bear out a release of
+fixed duration (its two column sizes, above), so the cause stays open. The
+issue's target "within 10 % of Martin & Moyce over T <= 3" is **not met** at these spacings (see the counts above); no time shift or tuning is applied
 to hide it. The finer spacing is further ahead than the coarser one: the coarse run's
 larger numerical dissipation slows its front, so the agreement at a/20 is not evidence of
 accuracy.

@@ -6,7 +6,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iomanip>
 #include <map>
+#include <sstream>
 
 using namespace sedisph;
 namespace fs = std::filesystem;
@@ -222,6 +224,53 @@ TEST_CASE("dam break front runs ahead like Martin & Moyce (coarse)", "[regressio
         CHECK(Zs < 1 + 2 * T);
         CHECK(front >= last_front);
         last_front = front;
+    }
+}
+
+TEST_CASE("dam break is Froude-invariant: a half-size column gives the same Z(T)",
+          "[regression][dambreak]") {
+    // The scene and its copy with lengths x 1/2 and times and speeds x sqrt(1/2) (so c0, the
+    // artificial viscosity alpha h c0 and the diffusion delta h c0 scale too): a solver with
+    // no length or time scale of its own gives the same front Z = x/a at the same
+    // T = t sqrt(2g/a). Measured at a/40 to T = 3.7: identical to the 8 digits of front.csv
+    // (docs/validation.md). The tolerance 1e-6 in Z leaves room for round-off (the scaled
+    // numbers are not exact in binary) and catches any constant with a unit hidden in the
+    // solver, which would show at the 1e-3 level or more.
+    const real a = 0.05715, g = 9.81;
+    const double r = std::sqrt(0.5);
+    auto run_to = [&](const std::vector<std::string>& sets, real aa) {
+        const io::LoadedScene scene = load("dambreak_martin_moyce", sets);
+        Simulation sim(scene.spec);
+        std::vector<real> Z;
+        for (real T : {real(0.8), real(1.6), real(2.4)}) {
+            const real t = T / std::sqrt(2 * g / aa);
+            while (sim.time() < t - 1e-12 * t)
+                sim.step(t - sim.time());
+            const Particles& P = sim.particles();
+            real front = 0;
+            for (std::size_t i = 0; i < P.size(); ++i)
+                if (P.kind[i] == Kind::fluid && P.y[i] < 3 * scene.spec.dx)
+                    front = std::max(front, P.x[i]);
+            Z.push_back(front / aa);
+        }
+        return Z;
+    };
+    const std::vector<real> full = run_to({"discretisation.dx=0.0028575"}, a);
+    auto num = [](double v) {
+        std::ostringstream o;
+        o << std::setprecision(17) << v;
+        return o.str();
+    };
+    const double s = 0.5;
+    const std::vector<real> half =
+        run_to({"discretisation.dx=" + num(0.0028575 * s), "domain.min=[-0.01, -0.01]",
+                "domain.max=[0.24, 0.1]", "time.output_interval=" + num(0.005 * r),
+                "phase[0].max_speed=" + num(2.5 * r), "fluid[0].box_max=[0.028575, 0.05715]",
+                "wall[0].points=[[0.0, 0.09], [0.0, 0.0], [0.23, 0.0], [0.23, 0.09]]"},
+               static_cast<real>(a * s));
+    for (std::size_t k = 0; k < full.size(); ++k) {
+        INFO("point " << k << ": Z full " << full[k] << ", half " << half[k]);
+        CHECK(half[k] == Approx(full[k]).margin(1e-6));
     }
 }
 
