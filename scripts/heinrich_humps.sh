@@ -6,7 +6,7 @@
 # (scripts/heinrich_results.py humps()), and writes
 # cases/submerged_landslide_heinrich/humps.md and docs/figures/heinrich_humps.png.
 #   scripts/heinrich_humps.sh [--reuse]
-# About 11 minutes on 2 cores (14 runs of ~45 s).
+# About 12 minutes on 2 cores (15 runs of ~45 s).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=build/bin
@@ -35,16 +35,25 @@ variants=(
     "phi_10_free_slip|phi 10 deg on a free-slip slope|phase[1].friction_angle=10 wall[0].free_slip=true"
     "bed_15|bed friction angle 15 deg (phi stays 22 in the bulk)|phase[1].bed_friction_angle=15"
     "bed_10|bed friction angle 10 deg|phase[1].bed_friction_angle=10"
+    "repulsive|the method's walls: Monaghan-Kos repulsive particles (method.md §5), no wall friction, in place of dynamic mDBC walls|@repulsive"
 )
 names=()
 for v in "${variants[@]}"; do
     IFS='|' read -r name what sets <<<"$v"
     names+=("$name|$what")
+    scene=$SCENE
+    if [[ $sets == @repulsive ]]; then
+        # boundary.wall_density is a dynamic-wall key: the scene without it
+        scene=$OUT/$name.toml
+        sed '/^wall_density = /d; s/^type = "dynamic"/type = "repulsive"/' "$SCENE" >"$scene"
+        grep -q '^type = "repulsive"' "$scene"
+        sets=""
+    fi
     args=()
     for kv in $sets; do args+=(--set "$kv"); done
     if [[ $reuse == no || ! -f $OUT/$name/summary.json ]]; then
         echo "heinrich_humps: $name" >&2
-        $BIN/sedisph run "$SCENE" -o "$OUT/$name" --overwrite -q --set time.end=0.85 "${args[@]}"
+        $BIN/sedisph run "$scene" -o "$OUT/$name" --overwrite -q --set time.end=0.85 "${args[@]}"
     fi
     $BIN/sedisph-post -q interface "$OUT/$name" --between gravel,water --times 0.8 \
         -o "$OUT/$name/interface_0.8.csv"
