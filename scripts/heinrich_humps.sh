@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Does any knob of the model give the paper's "two humps on the sediment surface by
 # 0.8 s" (method.md §8)? Runs cases/submerged_landslide_heinrich at its reference dx =
-# 0.02 m to t = 0.85 s once per variant below (one model parameter changed each), counts
-# the humps of the gravel-water interface at 0.8 s with the measure of results.md
+# 0.02 m (one variant: 0.01 m) to t = 0.85 s once per variant below (one model parameter
+# changed each), counts the humps of the gravel-water interface at 0.8 s with the measure
+# of results.md
 # (scripts/heinrich_results.py humps()), and writes
 # cases/submerged_landslide_heinrich/humps.md and docs/figures/heinrich_humps.png.
 #   scripts/heinrich_humps.sh [--reuse]
-# About 12 minutes on 2 cores (15 runs of ~45 s).
+# About 20 minutes on 2 cores (15 runs of ~45 s and one of ~8 min at dx = 0.01 m).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=build/bin
@@ -35,6 +36,7 @@ variants=(
     "phi_10_free_slip|phi 10 deg on a free-slip slope|phase[1].friction_angle=10 wall[0].free_slip=true"
     "bed_15|bed friction angle 15 deg (phi stays 22 in the bulk)|phase[1].bed_friction_angle=15"
     "bed_10|bed friction angle 10 deg|phase[1].bed_friction_angle=10"
+    "dx_0.01|the reference at dx = 0.01 m (is one hump a matter of resolution?)|discretisation.dx=0.01"
     "repulsive|the method's walls: Monaghan-Kos repulsive particles (method.md §5), no wall friction, in place of dynamic mDBC walls|@repulsive"
 )
 names=()
