@@ -377,6 +377,11 @@ struct RatesLoop {
                     m.visc.apply(qw, t);
                 }
             }
+        } else if constexpr (Dynamic) {
+            // Artificial viscosity: a free-slip wall exerts none either (it would drag the
+            // fluid along a wall sliding past it, e.g. a lifted gate).
+            if ((fluid_i && fluid_j) || !P.walls.free_slip[P.wall_index(fluid_i ? j : i)])
+                m.visc.apply(q, t);
         } else {
             m.visc.apply(q, t);
         }

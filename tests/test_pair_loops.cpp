@@ -113,7 +113,8 @@ TEST_CASE("pair-once and gather loops give the same rates", "[operators][pair_on
         std::vector<std::string>{"boundary.type=\"repulsive\"", "physics.viscosity=\"laminar\"",
                                  "physics.density_diffusion=\"none\""},
         std::vector<std::string>{"boundary.type=\"repulsive\""},
-        std::vector<std::string>{"physics.viscosity=\"laminar\"", "wall[0].free_slip=true"});
+        std::vector<std::string>{"physics.viscosity=\"laminar\"", "wall[0].free_slip=true"},
+        std::vector<std::string>{"wall[0].free_slip=true"});
     CAPTURE(variant);
     const io::LoadedScene scene = load("tests/scenes/pair_loops_dambreak.toml", variant);
     CHECK(compare_loops(scene, 0.01, 0.5) == 800);

@@ -274,6 +274,36 @@ TEST_CASE("dam break is Froude-invariant: a half-size column gives the same Z(T)
     }
 }
 
+TEST_CASE("a free-slip wall sliding past still fluid drags none of it along",
+          "[regression][walls]") {
+    // tests/scenes/sliding_wall.toml: no gravity, a square of water at p = 0 beside an mDBC
+    // wall moving up at 1 m/s for 0.1 s, artificial viscosity alpha = 0.1. A no-slip wall
+    // drags the fluid next to it up; a free-slip wall (a smooth gate) must not. Measured:
+    // free slip keeps 1.6e-4 of the no-slip drag (3.2e-5 against 0.204 kg m/s per m), the
+    // residue of the wall lattice sliding past the first rows. The bound 1 % fails if any
+    // viscous term acts at the wall: before the artificial viscosity honoured free_slip,
+    // the two runs were the same.
+    auto momentum_y = [](bool free_slip) {
+        const io::LoadedScene scene = io::read_scene(
+            (fs::path(SEDISPH_SOURCE_DIR) / "tests/scenes/sliding_wall.toml").string(),
+            {std::string("wall[0].free_slip=") + (free_slip ? "true" : "false")});
+        Simulation sim(scene.spec);
+        while (sim.time() < real(0.1) - 1e-12)
+            sim.step(real(0.1) - sim.time());
+        const Particles& P = sim.particles();
+        double py = 0;
+        for (std::size_t i = 0; i < P.size(); ++i)
+            if (P.kind[i] == Kind::fluid)
+                py += double(P.m[i]) * double(P.vy[i]);
+        return py;
+    };
+    const double no_slip = momentum_y(false), free_slip = momentum_y(true);
+    INFO("fluid momentum along the wall [kg m/s per m]: no-slip " << no_slip << ", free-slip "
+                                                                  << free_slip);
+    CHECK(no_slip > 0.01);
+    CHECK(std::abs(free_slip) < 0.01 * no_slip);
+}
+
 #include "poiseuille_exact.hpp"
 
 namespace {
