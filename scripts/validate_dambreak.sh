@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the dam-break and hydrostatic sections of docs/validation.md and their
 # figures from real runs: sedisph run -> sedisph-post front/compare/figure -> Markdown.
-# Usage: scripts/validate_dambreak.sh [--fine]   (--fine adds a/80, ~10 min on 2 cores)
+# Usage: scripts/validate_dambreak.sh [--fine]   (about 3 min on 2 cores; --fine adds a/80,
+# about 2 min more)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=build/bin
@@ -39,6 +40,36 @@ run=$OUT/mm_half_a40
 $BIN/sedisph run cases/dambreak_martin_moyce/scene.toml -o "$run" --overwrite -q "${half[@]}"
 $BIN/sedisph-post -q front "$run" --phase water --nondim martin-moyce --a 0.028575 \
     -o "$run/front.csv"
+# A release that takes time: the column behind a free-slip gate at x = a lifted at V
+# (method.md §5's moving wall, as in the granular collapse), a/40, V up to 2 m/s (2.7
+# sqrt(g a); faster, the gate's 3-layer bottom end rising at a tenth of c0 or more sucks
+# water up behind it in weakly compressible SPH, which has tension). mDBC walls throughout:
+# a continuity (DBC) wall sliding along itself pushes the fluid by its density pulses
+# (docs/scene-format.md, free_slip), which would hold the column back for the wrong reason.
+gate=$OUT/mm_gate_scene.toml
+cat cases/dambreak_martin_moyce/scene.toml - >"$gate" <<'TOML'
+
+[[motion]]
+name = "gate_lift"
+type = "linear"
+velocity = [0.0, 1.0]
+
+[[wall]]                 # the gate, upwards: the water on its left
+points = [[0.05715, 0.0], [0.05715, 0.125]]
+motion = "gate_lift"
+free_slip = true
+TOML
+for V in instant 0.5 1 2; do
+    run=$OUT/mm_a40_gate_$V
+    if [[ $V == instant ]]; then
+        $BIN/sedisph run cases/dambreak_martin_moyce/scene.toml -o "$run" --overwrite -q \
+            --set boundary.wall_density=extrapolated
+    else
+        $BIN/sedisph run "$gate" -o "$run" --overwrite -q \
+            --set boundary.wall_density=extrapolated --set "motion[0].velocity=[0.0, $V]"
+    fi
+    $BIN/sedisph-post -q front "$run" --phase water --nondim martin-moyce -o "$run/front.csv"
+done
 # The front with other viscosities, at a/20 and a/40: water's own (laminar + SPS, no
 # artificial viscosity: the method's model) and four times the scene's artificial alpha.
 for n in 20 40; do

@@ -150,6 +150,38 @@ print(f"The half-size column is not behind the full-size one ({min(diffs):+.2f} 
       f"Against the half-size column's data it is within 10 % at "
       f"{sum(abs(e) <= 0.10 for e in errs)} of {len(errs)} points with T <= 3 (largest "
       f"error {100 * max(errs, key=abs):+.1f} %).")
+# A release that takes time: a gate lifted at V (validate_dambreak.sh, a/40, mDBC walls).
+print()
+print("**A gate lifted at a finite speed does not bring the front back.** The column behind a "
+      "free-slip gate at x = a, lifted at V (the moving wall of the granular collapse; mDBC "
+      "walls, since a continuity wall sliding along itself pushes the fluid by its density "
+      "pulses, docs/scene-format.md), a/40:\n")
+print("| release | gate clears the column top (2a / V) | Z at T = 0.84 / 1.19 / 1.63 "
+      "(Martin & Moyce 1.22 / 1.44 / 1.89) | max rel. error, T <= 3 | points within 10 %, "
+      "T <= 3 |")
+print("|---|---|---|---|---|")
+gate_rows = []
+for V in ("instant", "0.5", "1", "2"):
+    cur = tz(read_csv(f"{out}/mm_a40_gate_{V}/front.csv"))
+    e = [(np.interp(T, *cur) - Z) / Z for T, Z in ref if T <= 3]
+    gate_rows.append((V, max(abs(x) for x in e)))
+    clear = "-" if V == "instant" else f"{2 * 0.05715 / float(V) * 1000:.0f} ms"
+    zs = " / ".join(f"{np.interp(T, *cur):.2f}" for T in (0.84, 1.19, 1.63))
+    label = "instant (no gate), mDBC" if V == "instant" else f"gate at {V} m/s"
+    print(f"| {label} | {clear} | {zs} | {100 * max(abs(x) for x in e):.1f} % | "
+          f"{sum(abs(x) <= 0.10 for x in e)} of {len(e)} |")
+inst = gate_rows[0][1]
+slower_worse = all(a[1] >= b[1] for a, b in zip(gate_rows[1:], gate_rows[2:]))
+best = min(gate_rows[1:], key=lambda r: r[1])
+print()
+print("Water escapes under the rising gate as soon as it opens and runs out along the bed, "
+      + ("so the slower the gate, the further ahead the early front. " if slower_worse else
+         "")
+      + f"The best gate ({best[0]} m/s: {100 * best[1]:.1f} %) "
+      + (f"is at most a point closer to the experiment than the instant release "
+         f"({100 * inst:.1f} %): a release of this kind does not explain the experiment's lag."
+         if best[1] >= inst - 0.01 else
+         f"is closer than the instant release ({100 * inst:.1f} %)."))
 # How the lead changes with spacing (three or more resolutions: --fine).
 if len(res) >= 3:
     mx = [max(abs(np.interp(T, *curves[n]) - Z) / Z for T, Z in ref if T <= 3) for n in res]
