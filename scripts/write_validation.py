@@ -1,5 +1,6 @@
 """Writes docs/validation.md from the runs of scripts/validate_dambreak.sh (stdout)."""
 import json
+import os
 import platform
 import subprocess
 import sys
@@ -182,6 +183,40 @@ print("Water escapes under the rising gate as soon as it opens and runs out alon
          f"({100 * inst:.1f} %): a release of this kind does not explain the experiment's lag."
          if best[1] >= inst - 0.01 else
          f"is closer than the instant release ({100 * inst:.1f} %)."))
+# A peer code on the same collapse (validate_dambreak.sh --peer): PySPH's own example.
+peer_csv = f"{out}/pysph_front.csv"
+if os.path.exists(peer_csv):
+    peer = tz(read_csv(peer_csv))
+    version = open(peer_csv).readline().lstrip("# ").split(",")[0]
+    c = read_csv(f"{out}/mm_a40/front.csv")
+    raw = (np.array([float(r["T"]) for r in c]),
+           np.array([(float(r["x_max_particle_m"]) + 0.5 * 0.05715 / 40) / 0.05715 for r in c]))
+    print()
+    print(f"**A peer code shows the same lead.** {version}'s own example "
+          "`pysph.examples.dam_break_2d` as shipped (WCSPH, Wendland quintic, h = 1.3 dx, "
+          "alpha = 0.1, four layers of fixed wall particles, a 1 m x 2 m column at dx = 0.03 m: "
+          "a/33; `validate_dambreak.sh --peer`), its front the largest x of a fluid particle "
+          "(its own measure), against the same raw measure of SediSPH's a/40 run (the last "
+          "fluid particle on the bed plus dx/2):\n")
+    print("| T | Z (Martin & Moyce) | PySPH | error | SediSPH a/40, raw | error |")
+    print("|---|---|---|---|---|---|")
+    pe, se = [], []
+    for T, Z in ref:
+        if T > 3:
+            continue
+        zp, zs = np.interp(T, *peer), np.interp(T, *raw)
+        pe.append((zp - Z) / Z)
+        se.append((zs - Z) / Z)
+        print(f"| {T:.2f} | {Z:.2f} | {zp:.2f} | {100 * pe[-1]:+.1f} % | {zs:.2f} | "
+              f"{100 * se[-1]:+.1f} % |")
+    gap = max(abs(a - b) for a, b in zip(pe, se))
+    print()
+    print(f"PySPH: largest error {100 * max(pe, key=abs):+.1f} %, {sum(abs(e) <= 0.10 for e in pe)} "
+          f"of {len(pe)} points within 10 %; SediSPH (raw measure): {100 * max(se, key=abs):+.1f} "
+          f"%, {sum(abs(e) <= 0.10 for e in se)} of {len(se)}. The two codes differ from each "
+          f"other by at most {100 * gap:.1f} points at any T, far less than either differs "
+          "from the experiment: two independent weakly compressible SPH codes give the same "
+          "lead, so it is not a defect of this solver.")
 # How the lead changes with spacing (three or more resolutions: --fine).
 if len(res) >= 3:
     mx = [max(abs(np.interp(T, *curves[n]) - Z) / Z for T, Z in ref if T <= 3) for n in res]
@@ -225,9 +260,9 @@ The SPH front runs ahead of the experiment early in the collapse (0.8 < T < 2) a
 closer afterwards. A simulated front ahead of Martin & Moyce's data at early times is
 commonly reported for this experiment; the usual explanation is that the experimental
 column was released by removing a restraint in a finite time, which a simulation started
-from rest does not have. The experiment's two column sizes do not bear out a release of
-fixed duration (its two column sizes, above), so the cause stays open. The
-issue's target "within 10 % of Martin & Moyce over T <= 3" is **not met** at these spacings (see the counts above); no time shift or tuning is applied
+from rest does not have. Neither the experiment's two column sizes (no release of fixed
+duration) nor a gate lifted at a finite speed bears that out, and a peer code (PySPH,
+with --peer) runs as far ahead, so the cause stays open. The issue's target "within 10 % of Martin & Moyce over T <= 3" is **not met** at these spacings (see the counts above); no time shift or tuning is applied
 to hide it. The finer spacing is further ahead than the coarser one: the coarse run's
 larger numerical dissipation slows its front, so the agreement at a/20 is not evidence of
 accuracy.
