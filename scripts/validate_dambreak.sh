@@ -4,7 +4,7 @@
 # Usage: scripts/validate_dambreak.sh [--fine] [--peer]
 #   about 3 min on 2 cores; --fine adds a/80 (about 2 min more); --peer adds the same
 #   collapse run by a peer code, PySPH's own dam_break_2d example (installs Debian's
-#   python3-pysph for this comparison only, like scripts/peer_pysph.sh; half a minute).
+#   python3-pysph for this comparison only, like scripts/peer_pysph.sh; two minutes).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=build/bin
@@ -21,21 +21,23 @@ for arg in "$@"; do
     esac
 done
 if [[ $peer == yes ]]; then
-    # PySPH's example as shipped (WCSPH, Wendland quintic, h = 1.3 dx, alpha = 0.1, a 1 m
-    # x 2 m column at dx = 0.03 m), to t = 0.8 s (T = 3.5); its front is its own measure,
-    # the largest x of a fluid particle (its post_process), with a = 1 m.
+    # PySPH's example as shipped (a 1 m x 2 m column at dx = 0.03 m), with its default
+    # WCSPH scheme and with EDAC, to t = 0.8 s (T = 3.5); its front is its own measure, the
+    # largest x of a fluid particle (its post_process), with a = 1 m.
     if ! /usr/bin/python3 -c "import pysph" 2>/dev/null; then
         echo "installing python3-pysph (for the peer comparison only)"
         apt-get install -y --no-install-recommends python3-pysph >"$OUT/apt.log"
     fi
-    rm -rf "$OUT/pysph_db"
-    (cd "$OUT" && /usr/bin/python3 -m pysph.examples.dam_break_2d --openmp --tf 0.8 \
-        --pfreq 100 -d pysph_db >pysph_db.log 2>&1)
-    /usr/bin/python3 - "$OUT/pysph_db" >"$OUT/pysph_front.csv" <<'PY'
+    for scheme in wcsph edac; do
+        rm -rf "$OUT/pysph_$scheme"
+        (cd "$OUT" && /usr/bin/python3 -m pysph.examples.dam_break_2d --openmp --tf 0.8 \
+            --scheme $scheme --pfreq 100 -d pysph_$scheme >pysph_$scheme.log 2>&1)
+        /usr/bin/python3 - "$OUT/pysph_$scheme" $scheme >"$OUT/pysph_front_$scheme.csv" <<'PY'
 import glob, sys
 import numpy as np
 import pysph
-print(f"# PySPH {pysph.__version__}, pysph.examples.dam_break_2d; Z = largest fluid x / (a = 1 m)")
+print(f"# PySPH {pysph.__version__}, pysph.examples.dam_break_2d --scheme {sys.argv[2]}; "
+      "Z = largest fluid x / (a = 1 m)")
 print("T,Z")
 for f in sorted(glob.glob(sys.argv[1] + "/dam_break_2d_*.npz")):
     d = np.load(f, allow_pickle=True)
@@ -43,6 +45,7 @@ for f in sorted(glob.glob(sys.argv[1] + "/dam_break_2d_*.npz")):
     t = d["solver_data"].item()["t"]
     print(f"{t * np.sqrt(2 * 9.81 / 1.0):.6f},{x.max():.6f}")
 PY
+    done
 fi
 for n in "${res[@]}"; do
     dx=$(/usr/bin/python3 -c "print(0.05715/$n)")

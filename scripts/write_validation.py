@@ -183,40 +183,46 @@ print("Water escapes under the rising gate as soon as it opens and runs out alon
          f"({100 * inst:.1f} %): a release of this kind does not explain the experiment's lag."
          if best[1] >= inst - 0.01 else
          f"is closer than the instant release ({100 * inst:.1f} %)."))
-# A peer code on the same collapse (validate_dambreak.sh --peer): PySPH's own example.
-peer_csv = f"{out}/pysph_front.csv"
-if os.path.exists(peer_csv):
-    peer = tz(read_csv(peer_csv))
-    version = open(peer_csv).readline().lstrip("# ").split(",")[0]
+# A peer code on the same collapse (validate_dambreak.sh --peer): PySPH's own example with
+# its default WCSPH scheme and with EDAC.
+peer_csv = {k: f"{out}/pysph_front_{k}.csv" for k in ("wcsph", "edac")}
+if all(os.path.exists(f) for f in peer_csv.values()):
+    peer = {k: tz(read_csv(f)) for k, f in peer_csv.items()}
+    version = open(peer_csv["wcsph"]).readline().lstrip("# ").split(",")[0]
     c = read_csv(f"{out}/mm_a40/front.csv")
     raw = (np.array([float(r["T"]) for r in c]),
            np.array([(float(r["x_max_particle_m"]) + 0.5 * 0.05715 / 40) / 0.05715 for r in c]))
     print()
     print(f"**A peer code shows the same lead.** {version}'s own example "
-          "`pysph.examples.dam_break_2d` as shipped (WCSPH, Wendland quintic, h = 1.3 dx, "
-          "alpha = 0.1, four layers of fixed wall particles, a 1 m x 2 m column at dx = 0.03 m: "
-          "a/33; `validate_dambreak.sh --peer`), its front the largest x of a fluid particle "
-          "(its own measure), against the same raw measure of SediSPH's a/40 run (the last "
-          "fluid particle on the bed plus dx/2):\n")
-    print("| T | Z (Martin & Moyce) | PySPH | error | SediSPH a/40, raw | error |")
-    print("|---|---|---|---|---|---|")
-    pe, se = [], []
+          "`pysph.examples.dam_break_2d` as shipped (a 1 m x 2 m column at dx = 0.03 m: a/33; "
+          "four layers of fixed wall particles; `validate_dambreak.sh --peer`), with its "
+          "default scheme (WCSPH, Wendland quintic, h = 1.3 dx, alpha = 0.1) and with EDAC "
+          "(`--scheme edac`, Ramachandran & Puri 2019), its front the largest x of a fluid "
+          "particle (its own measure), against the same raw measure of SediSPH's a/40 run "
+          "(the last fluid particle on the bed plus dx/2):\n")
+    print("| T | Z (Martin & Moyce) | PySPH WCSPH | error | PySPH EDAC | error | "
+          "SediSPH a/40, raw | error |")
+    print("|---|---|---|---|---|---|---|---|")
+    errs = {"wcsph": [], "edac": [], "sedisph": []}
     for T, Z in ref:
         if T > 3:
             continue
-        zp, zs = np.interp(T, *peer), np.interp(T, *raw)
-        pe.append((zp - Z) / Z)
-        se.append((zs - Z) / Z)
-        print(f"| {T:.2f} | {Z:.2f} | {zp:.2f} | {100 * pe[-1]:+.1f} % | {zs:.2f} | "
-              f"{100 * se[-1]:+.1f} % |")
-    gap = max(abs(a - b) for a, b in zip(pe, se))
+        row = f"| {T:.2f} | {Z:.2f} |"
+        for k, cur in (("wcsph", peer["wcsph"]), ("edac", peer["edac"]), ("sedisph", raw)):
+            z = np.interp(T, *cur)
+            errs[k].append((z - Z) / Z)
+            row += f" {z:.2f} | {100 * errs[k][-1]:+.1f} % |"
+        print(row)
+    gap = max(abs(a - b) for a, b in zip(errs["wcsph"], errs["sedisph"]))
+    def summary(e):
+        return (f"largest error {100 * max(e, key=abs):+.1f} %, "
+                f"{sum(abs(x) <= 0.10 for x in e)} of {len(e)} points within 10 %")
     print()
-    print(f"PySPH: largest error {100 * max(pe, key=abs):+.1f} %, {sum(abs(e) <= 0.10 for e in pe)} "
-          f"of {len(pe)} points within 10 %; SediSPH (raw measure): {100 * max(se, key=abs):+.1f} "
-          f"%, {sum(abs(e) <= 0.10 for e in se)} of {len(se)}. The two codes differ from each "
-          f"other by at most {100 * gap:.1f} points at any T, far less than either differs "
-          "from the experiment: two independent weakly compressible SPH codes give the same "
-          "lead, so it is not a defect of this solver.")
+    print(f"PySPH WCSPH: {summary(errs['wcsph'])}; PySPH EDAC: {summary(errs['edac'])}; "
+          f"SediSPH (raw measure): {summary(errs['sedisph'])}. SediSPH and PySPH's WCSPH "
+          f"differ by at most {100 * gap:.1f} points at any T, far less than either differs "
+          "from the experiment: independent SPH codes give the same lead, so it is not a "
+          "defect of this solver.")
 # How the lead changes with spacing (three or more resolutions: --fine).
 if len(res) >= 3:
     mx = [max(abs(np.interp(T, *curves[n]) - Z) / Z for T, Z in ref if T <= 3) for n in res]
