@@ -232,10 +232,11 @@ TEST_CASE("dam break is Froude-invariant: a half-size column gives the same Z(T)
     // The scene and its copy with lengths x 1/2 and times and speeds x sqrt(1/2) (so c0, the
     // artificial viscosity alpha h c0 and the diffusion delta h c0 scale too): a solver with
     // no length or time scale of its own gives the same front Z = x/a at the same
-    // T = t sqrt(2g/a). Measured at a/40 to T = 3.7: identical to the 8 digits of front.csv
-    // (docs/validation.md). The tolerance 1e-6 in Z leaves room for round-off (the scaled
-    // numbers are not exact in binary) and catches any constant with a unit hidden in the
-    // solver, which would show at the 1e-3 level or more.
+    // T = t sqrt(2g/a). Measured here (a/20, three times): the same Z to the 10 digits
+    // Catch prints; at a/40 to T = 3.7 the same front.csv (docs/validation.md). The
+    // tolerance 1e-6 in Z leaves room for round-off (the scaled numbers are not exact in
+    // binary) and catches a constant with a unit hidden in the solver: a 1 % error in the
+    // half-size column's c0 alone moves Z by 2e-4 to 9e-4.
     const real a = 0.05715, g = 9.81;
     const double r = std::sqrt(0.5);
     auto run_to = [&](const std::vector<std::string>& sets, real aa) {
