@@ -817,6 +817,31 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
     }
     if (s.walls.empty() && s.boundary == BoundaryKind::repulsive)
         root.fail("wall", "boundary.type = \"repulsive\" but no [[wall]] is defined");
+    // A continuity (DBC) wall that slides along itself is not smooth: the density pulses of
+    // its particles passing the first fluid rows push and drag the fluid (docs/scene-format.md,
+    // free_slip; measured on tests/scenes/sliding_wall.toml).
+    if (s.boundary == BoundaryKind::dynamic && s.wall_density == WallDensity::continuity)
+        for (const WallSpec& w : s.walls) {
+            if (w.motion_index < 0)
+                continue;
+            const MotionSpec& m = s.motions[static_cast<std::size_t>(w.motion_index)];
+            const Vec2 d = m.kind == MotionKind::linear ? m.velocity : m.amplitude;
+            bool slides = false;
+            for (std::size_t k = 1; k < w.points.size(); ++k) {
+                const Vec2 t = w.points[k] - w.points[k - 1];
+                slides = slides || std::abs(d.x * t.x + d.y * t.y) > real(1e-3) * norm(d) * norm(t);
+            }
+            if (slides) {
+                const SourceLocation& at = out.locations[w.label + ".points"];
+                out.warnings.push_back(
+                    at.file + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
+                    ": " + w.label + ".motion: the wall moves along itself (motion \"" + w.motion +
+                    "\") with boundary.wall_density = \"continuity\", whose sliding "
+                    "particles push and drag the fluid by their density pulses even with "
+                    "free_slip; boundary.wall_density = \"extrapolated\" (mDBC) keeps it "
+                    "smooth (docs/scene-format.md, free_slip)");
+            }
+        }
     // [output]
     {
         Section o = root.sub("output");

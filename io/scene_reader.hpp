@@ -31,6 +31,9 @@ struct LoadedScene {
     std::string path;
     /// Where each item ("fluid[1]", "wall[0]", ...) and key path was written.
     std::map<std::string, SourceLocation> locations;
+    /// Valid but doubtful settings, each "file:line:column: key: message" like an error;
+    /// `sedisph run` and `check` print them to stderr and go on.
+    std::vector<std::string> warnings;
 };
 
 /// Read and validate a scene. `overrides` are "key.path=value" strings (--set) applied

@@ -82,6 +82,8 @@ int main(int argc, char** argv) {
 
     try {
         const io::LoadedScene scene = io::read_scene(scene_path, sets);
+        for (const std::string& w : scene.warnings)
+            std::cerr << "warning: " << w << "\n";
         if (*check) {
             const BuiltScene built = io::build_checked(scene);
             std::cout << io::resolved_toml(scene.spec, io::git_revision());

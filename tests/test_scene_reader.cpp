@@ -107,3 +107,32 @@ TEST_CASE("resolved scenes read back to the same scene", "[scene]") {
         fs::remove(tmp);
     }
 }
+
+TEST_CASE("a wall sliding along itself on continuity walls is warned about, not refused",
+          "[scene]") {
+    // The granular collapse's gate (wall[1], lifted along itself) on mDBC walls, as the case
+    // has it: no warning. The same on continuity (DBC) walls: one warning, naming the file,
+    // the line of the gate's points and the key; the scene still reads.
+    const std::string path =
+        (fs::path(SEDISPH_SOURCE_DIR) / "cases/granular_collapse_lajeunesse/scene.toml").string();
+    CHECK(io::read_scene(path).warnings.empty());
+    const io::LoadedScene dbc = io::read_scene(path, {"boundary.wall_density=continuity"});
+    REQUIRE(dbc.warnings.size() == 1);
+    const std::string& w = dbc.warnings[0];
+    INFO(w);
+    std::ifstream in(path);
+    std::string line;
+    int gate_line = 0, wall_count = 0;
+    for (int n = 1; std::getline(in, line) && gate_line == 0; ++n) {
+        wall_count += line.rfind("[[wall]]", 0) == 0;
+        if (wall_count == 2 && line.rfind("points", 0) == 0)
+            gate_line = n;
+    }
+    CHECK(w.rfind(path + ":" + std::to_string(gate_line) + ":", 0) == 0);
+    CHECK(w.find("wall[1].motion: ") != std::string::npos);
+    CHECK(w.find("\"extrapolated\"") != std::string::npos);
+    // A wall moved normal to itself (a piston) is not sliding: no warning.
+    CHECK(
+        io::read_scene(path, {"boundary.wall_density=continuity", "motion[0].velocity=[1.0, 0.0]"})
+            .warnings.empty());
+}
