@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Figures for sedisph-post (called by `sedisph-post figure ...`; run with /usr/bin/python3).
 
-  figures.py front    --curve RUN.csv [--reference REF.csv] [--x-column X --y-column Y] -o F.png
+  figures.py front    --curve RUN.csv [--curve ...] [--label L ...] [--reference REF.csv ...]
+                      [--x-column X --y-column Y] [--x-max X] -o F.png
   figures.py surface  --curve SURF.csv [--reference PTS.csv] -o F.png
   figures.py snapshot --frame particles_NNNNNN.vtu -o F.png
 
@@ -73,22 +74,42 @@ def save(fig, out):
 
 
 def front(args):
-    names, data, _ = read_csv(args.curve)
+    if args.label and len(args.label) != len(args.curve):
+        fail(f"--label: {len(args.label)} labels for {len(args.curve)} curves (give one per "
+             "--curve, in the same order, or none)")
     fig, ax = plt.subplots(figsize=(6, 4))
     rx = ry = None
-    if args.reference:
-        rnames, rdata, _ = read_csv(args.reference)
-        rx, ry = rnames[0], rnames[1]
-        ax.plot(rdata[:, 0], rdata[:, 1], "ko", mfc="none", label="reference: "
-                + os.path.basename(args.reference))
-    x = args.x_column or (rx if rx in names else names[0])
-    y = args.y_column or (ry if ry in names else names[1])
-    ax.plot(column(names, data, x, args.curve), column(names, data, y, args.curve), "-",
-            color="tab:blue", label="run: " + os.path.basename(args.curve))
+    markers = ["o", "s", "^", "v", "D"]
+    for k, ref in enumerate(args.reference or []):
+        rnames, rdata, _ = read_csv(ref)
+        rx, ry = (rx, ry) if rx else (rnames[0], rnames[1])
+        ax.plot(rdata[:, 0], rdata[:, 1], "k" + markers[k % len(markers)], mfc="none",
+                label="reference: " + os.path.basename(ref))
+    colours = plt.get_cmap("tab10")
+    shown = []  # y values inside the x range, for the y limits when --x-max cuts it
+    for line in ax.get_lines():
+        shown.append(line.get_ydata()[line.get_xdata() <= (args.x_max or np.inf)])
+    for k, curve in enumerate(args.curve):
+        names, data, _ = read_csv(curve)
+        x = args.x_column or (rx if rx in names else names[0])
+        y = args.y_column or (ry if ry in names else names[1])
+        label = args.label[k] if args.label else "run: " + os.path.basename(curve)
+        cx, cy = column(names, data, x, curve), column(names, data, y, curve)
+        ax.plot(cx, cy, "-", color=colours(k % 10), label=label)
+        shown.append(cy[cx <= (args.x_max or np.inf)])
     ax.set_xlabel(x)
     ax.set_ylabel(y)
+    if args.x_max is not None:
+        ax.set_xlim(right=args.x_max)
+        ys = np.concatenate(shown)
+        if ys.size:
+            pad = 0.05 * (ys.max() - ys.min() or 1.0)
+            ax.set_ylim(ys.min() - pad, ys.max() + pad)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    if len(ax.get_lines()) > 2:  # many entries: beside the axes, clear of the data
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0))
+    else:
+        ax.legend(fontsize=8)
     save(fig, args.output)
 
 
@@ -158,10 +179,12 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     sub = p.add_subparsers(dest="what", required=True)
     f = sub.add_parser("front")
-    f.add_argument("--curve", required=True)
-    f.add_argument("--reference")
+    f.add_argument("--curve", required=True, action="append")
+    f.add_argument("--label", action="append")
+    f.add_argument("--reference", action="append")
     f.add_argument("--x-column")
     f.add_argument("--y-column")
+    f.add_argument("--x-max", type=float)
     f.add_argument("-o", "--output", required=True)
     s = sub.add_parser("surface")
     s.add_argument("--curve", required=True)

@@ -507,26 +507,44 @@ int main(int argc, char** argv) {
     figure->require_subcommand(1);
     figure->add_option("--python", python, "Python with numpy, matplotlib, vtk")
         ->capture_default_str();
-    auto* ffront = figure->add_subcommand("front", "Run curve over reference points");
-    ffront->add_option("--curve", fig_curve, "Run curve CSV (from front)")->required();
-    ffront->add_option("--reference", fig_ref, "Reference CSV");
+    std::vector<std::string> fig_curves, fig_labels, fig_refs;
+    double fig_x_max = std::nan("");
+    auto* ffront = figure->add_subcommand("front", "Run curves over reference points");
+    ffront->add_option("--curve", fig_curves, "Run curve CSV (from front); repeat for several")
+        ->required();
+    ffront->add_option("--label", fig_labels,
+                       "Legend label of each --curve, in order (default: the file names)");
+    ffront->add_option("--reference", fig_refs, "Reference CSV (points); repeat for several");
     ffront->add_option("--x-column", xcol, "Curve abscissa (default: reference's or first)");
     ffront->add_option("--y-column", ycol, "Curve value (default: reference's or second)");
+    ffront->add_option("--x-max", fig_x_max, "Right end of the x axis (default: the data)");
     ffront->add_option("-o,--output", out, "Output PNG")->required();
-    ffront->footer("Example: sedisph-post figure front --curve front.csv --reference "
+    ffront->footer("Example: sedisph-post figure front --curve a20/front.csv --label a/20 "
+                   "--curve a40/front.csv --label a/40 --x-column T --y-column Z --reference "
                    "cases/dambreak_martin_moyce/"
                    "damBreak_MartinMoyce1952_Table2_front_n2eq2_a2.25in.csv -o front.png");
     ffront->callback([&] {
-        read_csv(fig_curve);
-        std::vector<std::string> a{"front", "--curve", fig_curve, "-o", out};
-        if (!fig_ref.empty()) {
-            read_csv(fig_ref);
-            a.insert(a.end(), {"--reference", fig_ref});
+        if (!fig_labels.empty() && fig_labels.size() != fig_curves.size())
+            throw PostError("--label: " + std::to_string(fig_labels.size()) + " labels for " +
+                            std::to_string(fig_curves.size()) +
+                            " curves (give one per --curve, in the same order, or none)");
+        std::vector<std::string> a{"front", "-o", out};
+        for (const std::string& c : fig_curves) {
+            read_csv(c);
+            a.insert(a.end(), {"--curve", c});
+        }
+        for (const std::string& l : fig_labels)
+            a.insert(a.end(), {"--label", l});
+        for (const std::string& r : fig_refs) {
+            read_csv(r);
+            a.insert(a.end(), {"--reference", r});
         }
         if (!xcol.empty())
             a.insert(a.end(), {"--x-column", xcol});
         if (!ycol.empty())
             a.insert(a.end(), {"--y-column", ycol});
+        if (!std::isnan(fig_x_max))
+            a.insert(a.end(), {"--x-max", fmt(fig_x_max)});
         exit_code = run_python(python, a);
     });
     auto* fsurf = figure->add_subcommand("surface", "Surface polylines (from surface/interface)");

@@ -121,8 +121,15 @@ for n in 20 40; do
         $BIN/sedisph-post -q front "$run" --phase water --nondim martin-moyce -o "$run/front.csv"
     done
 done
-$BIN/sedisph-post -q figure front --curve "$OUT/mm_a40/front.csv" --x-column T --y-column Z \
-    --reference "$REF" -o docs/figures/dambreak_front.png
+# The figure: every spacing, the peer code when it was run (--peer), both column sizes.
+fig=()
+for n in "${res[@]}"; do fig+=(--curve "$OUT/mm_a$n/front.csv" --label "SediSPH, dx = a/$n"); done
+[[ -f $OUT/pysph_front_wcsph.csv ]] &&
+    fig+=(--curve "$OUT/pysph_front_wcsph.csv" --label "PySPH's dam_break_2d (WCSPH, a/33)")
+$BIN/sedisph-post -q figure front "${fig[@]}" --x-column T --y-column Z --x-max 3.5 \
+    --reference "$REF" \
+    --reference cases/dambreak_martin_moyce/damBreak_MartinMoyce1952_Fig3_front_n2eq2_a1.125in_PySPH.csv \
+    -o docs/figures/dambreak_front.png
 $BIN/sedisph run cases/hydrostatic/scene.toml -o "$OUT/hydrostatic" --overwrite -q
 $BIN/sedisph run cases/hydrostatic/scene.toml -o "$OUT/hydrostatic_repulsive" --overwrite -q \
     --set boundary.type=repulsive

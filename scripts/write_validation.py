@@ -39,6 +39,9 @@ print("Column a = 0.05715 m wide and 2a high, dry bed, `cases/dambreak_martin_mo
       "diffusion delta = 0.1, dynamic walls, c0 = 25 m/s). Front: where the SPH fill fraction "
       "along the bed falls through 0.5 (`sedisph-post front`, docs/postprocess.md).\n")
 print("![front](figures/dambreak_front.png)\n")
+print("*The front Z against T at every spacing run (and PySPH's own example, when "
+      "`--peer` was run; its tank ends at Z = 4), over Martin & Moyce's Table 2 (circles, a = 2.25 in) and their "
+      "half-size column (squares, a = 1.125 in, read off their Fig. 3).*\n")
 head = "| T | Z (Martin & Moyce) | " + " | ".join(f"Z, dx = a/{n}" for n in res) + " | " + \
     " | ".join(f"error a/{n}" for n in res) + " |"
 print(head)

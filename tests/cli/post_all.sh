@@ -28,6 +28,18 @@ set -e
 [[ $rc == 2 ]] || { echo "interface on one phase: exit code $rc, expected 2"; exit 1; }
 grep -qi "sediment" "$work/err.txt" || { echo "interface error does not name the phase"; exit 1; }
 P figure front --curve "$work/front.csv" --x-column T --y-column Z --reference "$ref" -o "$work/front.png"
+# Several curves with labels and two references; a label count that does not match the
+# curves is a clear error (exit 2) and writes nothing.
+P figure front --curve "$work/front.csv" --label "run" --curve "$work/front.csv" --label "again" \
+    --x-column T --y-column Z --reference "$ref" --reference "$ref" --x-max 1.5 -o "$work/front2.png"
+[[ $(head -c 4 "$work/front2.png" | od -An -c | tr -d ' ') == '211PNG' ]] ||
+    { echo "front2.png is not a PNG"; exit 1; }
+set +e
+P figure front --curve "$work/front.csv" --curve "$work/front.csv" --label "one" \
+    -o "$work/front3.png" 2>"$work/err.txt"; rc=$?
+set -e
+[[ $rc == 2 && ! -e $work/front3.png ]] || { echo "label mismatch: exit $rc, expected 2"; exit 1; }
+grep -q -- "--label" "$work/err.txt" || { echo "label mismatch error does not name --label"; exit 1; }
 P figure surface --curve "$work/surface.csv" -o "$work/surface.png"
 P figure snapshot "$run" --time 0.06 -o "$work/snapshot.png"
 for f in front surface snapshot; do
