@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The granular-collapse study of cases/granular_collapse_lajeunesse/README.md: the case at
-# two resolutions and its sensitivity to mu0, m, eta_max, phi, the viscous form and the pair
-# mean (coarse), the mu(I) variant (scene_mu_i.toml) at both resolutions, then results.md
+# two resolutions and its sensitivity to mu0, m, eta_max, phi, the viscous form, the pair
+# mean and the gate speed (coarse), the mu(I) variant (scene_mu_i.toml) at both resolutions, then results.md
 # and the static-core figure. --reuse keeps run folders that already hold a summary.json.
 # About 35 minutes on 2 quiet cores without --reuse (2026-12-18: the l0/40 runs 5-8 min each,
 # the coarse ones 0.5-2.5; up to 3x that under load); --no-fine skips the l0/40 runs.
@@ -42,6 +42,12 @@ run coarse_phi30 "${coarse[@]}" --set "phase[0].friction_angle=30.0"
 run coarse_arithmetic "${coarse[@]}" --set physics.viscosity_average=arithmetic
 scene=$SCENE_MU_I run coarse_mu_i "${coarse[@]}"
 scene=$SCENE_MU_I run coarse_mu_i_arithmetic "${coarse[@]}" --set physics.viscosity_average=arithmetic
+# The gate speed (the case's 1 m/s is a choice: the experiments lift the gate in a fraction
+# of t*): half, twice and four times, for the method's law and for mu(I).
+for v in 0.5 2 4; do
+    run coarse_gate_$v "${coarse[@]}" --set "motion[0].velocity=[0.0, $v]"
+    scene=$SCENE_MU_I run coarse_mu_i_gate_$v "${coarse[@]}" --set "motion[0].velocity=[0.0, $v]"
+done
 if [[ $fine == yes ]]; then
     run fine --set time.end=0.5
     # The other reading of the paper's ambiguous mu0 ("0.1/5"), at the fine spacing too:
