@@ -16,10 +16,18 @@
 
 namespace sedisph::io {
 
+namespace {
+/// "file:line:column: key: message", the form of every error and warning of a scene.
+std::string located(const SourceLocation& where, const std::string& key,
+                    const std::string& message) {
+    return where.file + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) +
+           ": " + key + ": " + message;
+}
+} // namespace
+
 SceneError::SceneError(SourceLocation where_, std::string key_, std::string message_)
-    : std::runtime_error(where_.file + ":" + std::to_string(where_.line) + ":" +
-                         std::to_string(where_.column) + ": " + key_ + ": " + message_),
-      where(std::move(where_)), key(std::move(key_)), message(std::move(message_)) {}
+    : std::runtime_error(located(where_, key_, message_)), where(std::move(where_)),
+      key(std::move(key_)), message(std::move(message_)) {}
 
 std::vector<std::string> output_field_names(bool non_newtonian, bool multiphase) {
     std::vector<std::string> names{"velocity", "pressure", "density", "mass",
@@ -832,14 +840,13 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
                 slides = slides || std::abs(d.x * t.x + d.y * t.y) > real(1e-3) * norm(d) * norm(t);
             }
             if (slides) {
-                const SourceLocation& at = out.locations[w.label + ".points"];
-                out.warnings.push_back(
-                    at.file + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
-                    ": " + w.label + ".motion: the wall moves along itself (motion \"" + w.motion +
-                    "\") with boundary.wall_density = \"continuity\", whose sliding "
-                    "particles push and drag the fluid by their density pulses even with "
-                    "free_slip; boundary.wall_density = \"extrapolated\" (mDBC) keeps it "
-                    "smooth (docs/scene-format.md, free_slip)");
+                out.warnings.push_back(located(
+                    out.locations[w.label + ".points"], w.label + ".motion",
+                    "the wall moves along itself (motion \"" + w.motion +
+                        "\") with boundary.wall_density = \"continuity\", whose sliding "
+                        "particles push and drag the fluid by their density pulses even with "
+                        "free_slip; boundary.wall_density = \"extrapolated\" (mDBC) keeps it "
+                        "smooth (docs/scene-format.md, free_slip)"));
             }
         }
     // [output]

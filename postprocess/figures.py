@@ -80,15 +80,15 @@ def front(args):
     fig, ax = plt.subplots(figsize=(6, 4))
     rx = ry = None
     markers = ["o", "s", "^", "v", "D"]
+    x_end = np.inf if args.x_max is None else args.x_max
+    shown = []  # y values inside the x range, for the y limits when --x-max cuts it
     for k, ref in enumerate(args.reference or []):
         rnames, rdata, _ = read_csv(ref)
         rx, ry = (rx, ry) if rx else (rnames[0], rnames[1])
         ax.plot(rdata[:, 0], rdata[:, 1], "k" + markers[k % len(markers)], mfc="none",
                 label="reference: " + os.path.basename(ref))
+        shown.append(rdata[rdata[:, 0] <= x_end, 1])
     colours = plt.get_cmap("tab10")
-    shown = []  # y values inside the x range, for the y limits when --x-max cuts it
-    for line in ax.get_lines():
-        shown.append(line.get_ydata()[line.get_xdata() <= (args.x_max or np.inf)])
     for k, curve in enumerate(args.curve):
         names, data, _ = read_csv(curve)
         x = args.x_column or (rx if rx in names else names[0])
@@ -96,7 +96,7 @@ def front(args):
         label = args.label[k] if args.label else "run: " + os.path.basename(curve)
         cx, cy = column(names, data, x, curve), column(names, data, y, curve)
         ax.plot(cx, cy, "-", color=colours(k % 10), label=label)
-        shown.append(cy[cx <= (args.x_max or np.inf)])
+        shown.append(cy[cx <= x_end])
     ax.set_xlabel(x)
     ax.set_ylabel(y)
     if args.x_max is not None:

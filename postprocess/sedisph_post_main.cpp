@@ -524,10 +524,6 @@ int main(int argc, char** argv) {
                    "cases/dambreak_martin_moyce/"
                    "damBreak_MartinMoyce1952_Table2_front_n2eq2_a2.25in.csv -o front.png");
     ffront->callback([&] {
-        if (!fig_labels.empty() && fig_labels.size() != fig_curves.size())
-            throw PostError("--label: " + std::to_string(fig_labels.size()) + " labels for " +
-                            std::to_string(fig_curves.size()) +
-                            " curves (give one per --curve, in the same order, or none)");
         std::vector<std::string> a{"front", "-o", out};
         for (const std::string& c : fig_curves) {
             read_csv(c);
