@@ -15,6 +15,18 @@ out, ref_path, res = sys.argv[1], sys.argv[2], sys.argv[3:]
 read_csv = sphrun.rows
 
 ref = [(float(r["T"]), float(r["Z"])) for r in read_csv(ref_path)]
+
+
+def tz(rows):
+    """The (T, Z) columns of a front CSV as two arrays."""
+    return (np.array([float(r["T"]) for r in rows]), np.array([float(r["Z"]) for r in rows]))
+
+
+def rel_errors(cur):
+    """Signed relative error of the curve at Martin & Moyce's points with T <= 3."""
+    return [(np.interp(T, *cur) - Z) / Z for T, Z in ref if T <= 3]
+
+
 cpu = subprocess.run(["sh", "-c", "grep -m1 'model name' /proc/cpuinfo | cut -d: -f2"],
                      capture_output=True, text=True).stdout.strip()
 rev = subprocess.run(["git", "describe", "--always", "--dirty"], capture_output=True,
@@ -48,8 +60,7 @@ print(head)
 print("|" + "---|" * (2 + 2 * len(res)))
 curves = {}
 for n in res:
-    c = read_csv(f"{out}/mm_a{n}/front.csv")
-    curves[n] = (np.array([float(r["T"]) for r in c]), np.array([float(r["Z"]) for r in c]))
+    curves[n] = tz(read_csv(f"{out}/mm_a{n}/front.csv"))
 for T, Z in ref:
     zs = [np.interp(T, *curves[n]) for n in res]
     print(f"| {T:.2f} | {Z:.2f} | " + " | ".join(f"{z:.2f}" for z in zs) + " | " +
@@ -103,8 +114,6 @@ print("**Diagnostic (not applied to the figures or the verdict).** The run's fro
 # duration: a release that took the same time in seconds for both would put the half-size
 # column behind the full-size one by a further dT = t_lag (sqrt(2g/a_s) - sqrt(2g/a_l)).
 case = "cases/dambreak_martin_moyce/damBreak_MartinMoyce1952_Fig3_front_n2eq2_a"
-def tz(rows):
-    return (np.array([float(r["T"]) for r in rows]), np.array([float(r["Z"]) for r in rows]))
 big, small = tz(read_csv(case + "2.25in_PySPH.csv")), tz(read_csv(case + "1.125in_PySPH.csv"))
 half = tz(read_csv(f"{out}/mm_half_a40/front.csv"))
 lag = ms[res.index("40") if "40" in res else 0] / 1000
@@ -167,7 +176,7 @@ print("|---|---|---|---|---|")
 gate_rows = []
 for V in ("instant", "0.5", "1", "2"):
     cur = tz(read_csv(f"{out}/mm_a40_gate_{V}/front.csv"))
-    e = [(np.interp(T, *cur) - Z) / Z for T, Z in ref if T <= 3]
+    e = rel_errors(cur)
     gate_rows.append((V, max(abs(x) for x in e)))
     clear = "-" if V == "instant" else f"{2 * 0.05715 / float(V) * 1000:.0f} ms"
     zs = " / ".join(f"{np.interp(T, *cur):.2f}" for T in (0.84, 1.19, 1.63))
@@ -252,9 +261,7 @@ for n in [k for k in ("20", "40") if k in res]:
     for tag, label, nu in [("", "artificial, alpha = 0.02 (the scene)", 0.02 * h * 25 / 8),
                            ("_laminar_sps", "laminar + SPS, water's nu", 1e-6),
                            ("_alpha0.08", "artificial, alpha = 0.08", 0.08 * h * 25 / 8)]:
-        c = read_csv(f"{out}/mm_a{n}{tag}/front.csv")
-        cur = (np.array([float(r["T"]) for r in c]), np.array([float(r["Z"]) for r in c]))
-        e = [abs(np.interp(T, *cur) - Z) / Z for T, Z in ref if T <= 3]
+        e = [abs(x) for x in rel_errors(tz(read_csv(f"{out}/mm_a{n}{tag}/front.csv")))]
         print(f"| a/{n} | {label} | {nu:.1e} | {100 * max(e):.1f} % | "
               f"{sum(x <= 0.10 for x in e)} of {len(e)} |")
 print("""
