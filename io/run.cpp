@@ -319,8 +319,8 @@ int run_loop(Simulation& sim, const fs::path& dir, bool quiet, int threads, RunS
             std::cout << "sedisph: " << sc.name << ": " << sim.particles().size() << " particles ("
                       << sim.built().fluid_count << " fluid), "
                       << (fresh ? "" : "resuming at t = " + num(sim.time()) + " s, ")
-                      << "to t = " << sc.end_time << " s, output every " << interval << " s -> "
-                      << dir.string() << std::endl;
+                      << "to t = " << num(sc.end_time) << " s, output every " << num(interval)
+                      << " s -> " << dir.string() << std::endl;
         while (sim.time() < sc.end_time - eps_t) {
             // Frames land on k * interval exactly (so a run extended by resume lands where
             // a longer run would); only a last, partial interval ends at time.end. Log rows

@@ -83,6 +83,17 @@ std::string csv_field(const std::string& v) {
     return q + "\"";
 }
 
+/// A value as one cell of a GitHub-flavoured Markdown table: a '|' would end the cell,
+/// a line break the row.
+std::string md_cell(const std::string& v) {
+    std::string c;
+    for (const char ch : v)
+        c += ch == '|'                  ? std::string("\\|")
+             : ch == '\n' || ch == '\r' ? std::string(" ")
+                                        : std::string(1, ch);
+    return c;
+}
+
 std::string shell_quote(const std::string& s) {
     const bool plain = !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
         return std::isalnum(static_cast<unsigned char>(c)) ||
@@ -634,7 +645,7 @@ int run_sweep(const SweepOptions& o) {
           "deterministic work (wall times on a shared machine are noisy). P: on the Pareto front "
           "of wall time (no other run is both faster and more accurate).\n\n|";
     for (const auto& a : axes)
-        md << " " << a.key << " |";
+        md << " " << md_cell(a.key) << " |";
     md << " status | particles | steps | pair evaluations | wall [s] | particle-steps/s | peak "
           "RSS [MB] |";
     for (const auto& m : metrics)
@@ -647,7 +658,7 @@ int run_sweep(const SweepOptions& o) {
         const Row& r = rows[k];
         md << "|";
         for (const auto& v : cases[k].values)
-            md << " " << v << " |";
+            md << " " << md_cell(v) << " |";
         md << " " << r.status << " | " << fmt(r.particles, 10) << " | " << fmt(r.steps, 10) << " | "
            << fmt(r.work(), 3) << " | " << fmt(r.wall, 3) << " | " << fmt(r.psps, 3) << " | "
            << fmt(r.rss / 1e6, 3) << " |";

@@ -68,13 +68,17 @@ PY
     [[ $rc2 == 1 ]] || { echo "--collect under other values: exit $rc2, expected 1"; exit 1; }
     grep -q "^r001,0.004,mismatch," "$s/sweep.csv" || { cat "$s/sweep.csv"; exit 1; }
     grep -q "^r000,0.01,completed," "$s/sweep.csv"
-    # A value holding a comma and a quote is one CSV field.
-    "$bin" sweep "$scene" --vary 'scene.description="a, b","c \"d\""' -o "$work/q" --threads 1
-    /usr/bin/python3 - "$work/q/sweep.csv" << 'PY'
-import csv, sys
+    # A value holding a comma and a quote is one CSV field; one holding a '|' is one
+    # Markdown cell.
+    "$bin" sweep "$scene" --vary 'scene.description="a, b","c \"d\"","e | f"' -o "$work/q" --threads 1
+    /usr/bin/python3 - "$work/q/sweep.csv" "$work/q/sweep.md" << 'PY'
+import csv, re, sys
 rows = list(csv.reader(open(sys.argv[1])))
 assert len({len(r) for r in rows}) == 1, [len(r) for r in rows]
-assert [r[1] for r in rows[1:]] == ['"a, b"', '"c \\"d\\""'], rows
+assert [r[1] for r in rows[1:]] == ['"a, b"', '"c \\"d\\""', '"e | f"'], rows
+table = [l for l in open(sys.argv[2]) if l.startswith("|")]
+cells = {len(re.split(r"(?<!\\)\|", l.strip())) for l in table}
+assert len(table) == 5 and len(cells) == 1, table
 PY
     # SIGINT to the sweep alone: the run in progress is stopped (exit 130, a last frame),
     # no further run starts, the table is written, and the sweep exits 130.
