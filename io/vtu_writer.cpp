@@ -159,6 +159,10 @@ void write_vtu(const fs::path& path, const Particles& P, const SceneSpec& scene,
     field("TimeValue", info.time);
     field("dx", scene.dx);
     field("h", scene.h());
+    // How many particles are walls, so that a reader of a frame written without the kind
+    // array (output.fields) knows it cannot tell them from the fluid.
+    field("wall_particles",
+          static_cast<double>(std::count(P.kind.begin(), P.kind.end(), Kind::wall)));
     {
         vtkNew<vtkStringArray> k;
         k->SetName("kernel");

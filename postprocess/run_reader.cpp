@@ -316,6 +316,13 @@ Frame read_frame(const fs::path& file) {
         return true;
     };
     f.has_kind = bytes("kind", f.kind, 1);
+    // A frame without kind reads as all fluid, which is right only if it holds no wall
+    // particles: the solver says how many it wrote (frames of other writers do not).
+    const double walls = number("wall_particles", false);
+    if (!f.has_kind && walls > 0)
+        throw PostError(where + "the frame holds " + std::to_string(static_cast<long>(walls)) +
+                        " wall particles but no kind array, so they cannot be told from the "
+                        "fluid; run the scene again with \"kind\" in output.fields");
     if (!f.phase_names.empty())
         f.has_phase = bytes("phase", f.phase, static_cast<double>(f.phase_names.size() - 1));
     if (!f.has_phase && f.phase_names.size() > 1)

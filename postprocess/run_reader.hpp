@@ -4,9 +4,11 @@
 // files relative to the .pvd). Each frame is a vtkUnstructuredGrid (.vtu) with one vertex per
 // particle and the point arrays velocity [m/s], pressure [Pa], density [kg/m^3], mass [kg per
 // metre of depth], phase (uint8 index into phase_names), kind (uint8: 0 fluid, 1 wall) and id;
-// field data TimeValue [s], dx [m], h [m], kernel, phase_names, phase_rho0 [kg/m^3].
+// field data TimeValue [s], dx [m], h [m], kernel, phase_names, phase_rho0 [kg/m^3],
+// wall_particles (how many points are walls).
 // Any array may be missing: volumes then fall back to dx^2, a missing kind makes every
-// particle fluid, a missing phase puts every particle in the only phase (an error with several).
+// particle fluid (an error when wall_particles says there are walls), a missing phase puts
+// every particle in the only phase (an error with several).
 //
 // Every problem (missing, foreign or truncated file, bad array) is a PostError naming the file.
 #pragma once

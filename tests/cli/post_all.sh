@@ -27,6 +27,15 @@ P interface "$run" --between water,sediment --all -o "$work/interface.csv" 2>"$w
 set -e
 [[ $rc == 2 ]] || { echo "interface on one phase: exit code $rc, expected 2"; exit 1; }
 grep -qi "sediment" "$work/err.txt" || { echo "interface error does not name the phase"; exit 1; }
+# A run written without the kind array cannot tell its walls from its fluid: a clear error
+# (exit 2) rather than a front and a bed taken from the wall particles.
+"$bin" run "$src/cases/dambreak_martin_moyce/scene.toml" -o "$work/nokind" -q \
+    --set discretisation.dx=0.0028575 --set time.end=0.01 --set 'output.fields=["velocity","pressure"]'
+set +e
+P front "$work/nokind" --phase water -o "$work/nokind.csv" 2>"$work/err.txt"; rc=$?
+set -e
+[[ $rc == 2 && ! -e $work/nokind.csv ]] || { echo "front without kind: exit $rc, expected 2"; exit 1; }
+grep -q "wall particles but no kind array" "$work/err.txt" || { cat "$work/err.txt"; exit 1; }
 P figure front --curve "$work/front.csv" --x-column T --y-column Z --reference "$ref" -o "$work/front.png"
 # Several curves with labels and two references; a label count that does not match the
 # curves is a clear error (exit 2) and writes nothing.
