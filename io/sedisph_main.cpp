@@ -1,4 +1,4 @@
-// sedisph: the solver's command line. Subcommands: run, resume, check (docs/cli.md).
+// sedisph: the solver's command line. Subcommands: run, resume, check, sweep (README.md, "Use").
 #include "allocator.hpp"
 #include "run.hpp"
 #include "scene_reader.hpp"
@@ -86,7 +86,10 @@ int main(int argc, char** argv) {
             std::cerr << "warning: " << w << "\n";
         if (*check) {
             const BuiltScene built = io::build_checked(scene);
-            std::cout << io::resolved_toml(scene.spec, io::git_revision());
+            // The values the run will use: the wall spacing, layers and still-water level
+            // that the scene left to the builder, as scene.resolved.toml will hold them.
+            std::cout << io::resolved_toml(io::resolve_built(scene.spec, built),
+                                           io::git_revision());
             std::cout << "\n# particles: " << built.particles.size() << " (" << built.fluid_count
                       << " fluid, " << built.wall_count << " wall)\n";
             for (std::size_t r = 0; r < built.region_count.size(); ++r) {

@@ -25,6 +25,13 @@ done
 # The resolved scene runs as it is and reproduces the run.
 "$bin" run "$work/r1/scene.resolved.toml" -o "$work/r3" --threads 2 -q
 cmp "$work/r1/frames/particles_000003.vtu" "$work/r3/frames/particles_000003.vtu"
+# `check` prints the scene the run resolves, builder-chosen wall spacing and layers included:
+# its output and the run's scene.resolved.toml differ in comments and provenance only.
+strip() { grep -v '^#' "$1" | grep -v '^git_revision' | grep -v '^$'; }
+"$bin" check "$scene" "${common[@]:0:6}" > "$work/check.toml"
+diff <(strip "$work/check.toml") <(strip "$work/r1/scene.resolved.toml") ||
+    { echo "sedisph check and scene.resolved.toml disagree"; exit 1; }
+grep -q '^layers = 3' "$work/check.toml"
 # Refuses to overwrite without --overwrite, and keeps the old run.
 set +e; "$bin" run "$scene" -o "$work/r1" "${common[@]}" 2>"$work/err.txt"; rc=$?; set -e
 [[ $rc == 2 ]] || { echo "existing run folder without --overwrite: exit $rc, expected 2"; exit 1; }
