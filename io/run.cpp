@@ -527,6 +527,12 @@ int run_scene(const LoadedScene& loaded, const RunOptions& opt) {
         return exit_bad_input;
     }
     const SceneSpec resolved = resolve_built(loaded.spec, sim->built());
+    try {
+        check_initial_state(loaded, sim->particles());
+    } catch (const SceneError& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return exit_bad_input;
+    }
 
     const fs::path dir = opt.out_dir;
     try {

@@ -158,6 +158,38 @@ class Section {
     [[noreturn]] void fail(std::string_view k, const std::string& msg) const {
         throw SceneError(where(k), key_path(k), msg);
     }
+    /// A required key k is absent. A key of this table not read so far that is one edit
+    /// from k (two for names of four or more letters) may be k mistyped: the error says
+    /// where it is (it cannot say that the key is unknown: it may be a key read later).
+    [[noreturn]] void missing(std::string_view k, const std::string& what) const {
+        if (t_)
+            for (auto&& [key, v] : *t_) {
+                const std::string_view name = key.str();
+                if (used_.count(std::string(name)) || name == k ||
+                    edit_distance(name, k) > (k.size() < 4 ? 1u : 2u))
+                    continue;
+                const SourceLocation at = where(name, key.source());
+                throw SceneError(where(k), key_path(k),
+                                 what + " (" + at.file + ":" + std::to_string(at.line) + " has " +
+                                     std::string(name) + ": a typo for " + std::string(k) + "?)");
+            }
+        fail(k, what);
+    }
+    static std::size_t edit_distance(std::string_view a, std::string_view b) {
+        std::vector<std::size_t> row(b.size() + 1);
+        for (std::size_t j = 0; j <= b.size(); ++j)
+            row[j] = j;
+        for (std::size_t i = 1; i <= a.size(); ++i) {
+            std::size_t diag = row[0];
+            row[0] = i;
+            for (std::size_t j = 1; j <= b.size(); ++j) {
+                const std::size_t up = row[j];
+                row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
+                diag = up;
+            }
+        }
+        return row[b.size()];
+    }
 
     const toml::node* node(std::string_view k) {
         used_.insert(std::string(k));
@@ -170,7 +202,7 @@ class Section {
         if (!n) {
             if (def)
                 return *def;
-            fail(k, "missing required number");
+            missing(k, "missing required number");
         }
         if (!n->is_number())
             fail(k, "expected a number, got " + type_name(*n));
@@ -208,7 +240,7 @@ class Section {
         if (!n) {
             if (def)
                 return *def;
-            fail(k, "missing required string");
+            missing(k, "missing required string");
         }
         if (!n->is_string())
             fail(k, "expected a string, got " + type_name(*n));
@@ -238,7 +270,7 @@ class Section {
         if (!n) {
             if (def)
                 return *def;
-            fail(k, "missing required [x, y] pair");
+            missing(k, "missing required [x, y] pair");
         }
         return to_vec2(*n, k);
     }
@@ -263,7 +295,7 @@ class Section {
     std::vector<Vec2> points(std::string_view k, std::size_t min_count) {
         const toml::node* n = node(k);
         if (!n)
-            fail(k, "missing required list of points [[x, y], ...]");
+            missing(k, "missing required list of points [[x, y], ...]");
         const toml::array* a = n->as_array();
         if (!a)
             fail(k, "expected a list of points [[x, y], ...], got " + type_name(*n));
@@ -321,7 +353,7 @@ std::vector<Section> table_array(Section& root, std::string_view k, const std::s
     for (std::size_t i = 0; i < a->size(); ++i) {
         const toml::node& e = (*a)[i];
         if (!e.is_table())
-            throw SceneError(location_of(e.source(), *file),
+            throw SceneError(root.where(k, e.source()),
                              std::string(k) + "[" + std::to_string(i) + "]",
                              "expected a table, got " + type_name(e));
         out.emplace_back(e.as_table(), std::string(k) + "[" + std::to_string(i) + "]", file);
@@ -944,7 +976,7 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
                     std::string names;
                     for (const auto& f : valid)
                         names += (names.empty() ? "" : ", ") + f;
-                    throw SceneError(location_of(e.source(), *file), "output.fields",
+                    throw SceneError(o.where("fields", e.source()), "output.fields",
                                      "unknown field " + (v ? "\"" + *v + "\"" : type_name(e)) +
                                          "; valid fields: " + names);
                 }
@@ -959,6 +991,8 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
         Section l = root.sub("limits");
         s.min_density_ratio = l.in_range("min_density_ratio", 0.0, 1.0, 0.5);
         s.max_density_ratio = l.in_range("max_density_ratio", 1.0, 1000.0, 1.5);
+        out.locations["limits.min_density_ratio"] = l.where("min_density_ratio");
+        out.locations["limits.max_density_ratio"] = l.where("max_density_ratio");
         l.finish();
     }
     // Provenance written into resolved scenes: accepted and ignored.
@@ -972,9 +1006,33 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
     return out;
 }
 
+void check_initial_state(const LoadedScene& scene, const Particles& P) {
+    // The initial density is hydrostatic (above rho0 at depth): limits tighter than that
+    // would stop the run at its first check, with frame 0 as its "last valid" frame.
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        if (P.kind[i] != Kind::fluid)
+            continue;
+        const real r = P.rho[i] / scene.spec.phases[P.phase[i]].rho0;
+        const bool above = r > scene.spec.max_density_ratio;
+        if (!above && !(r < scene.spec.min_density_ratio))
+            continue;
+        const std::string key = above ? "limits.max_density_ratio" : "limits.min_density_ratio";
+        const auto at = scene.locations.find(key);
+        std::ostringstream o;
+        o << "the initial state already breaks it: rho/rho0 = " << r << " on particle id "
+          << P.id[i] << " at (" << P.x[i] << ", " << P.y[i]
+          << ") (the initial density is hydrostatic)";
+        throw SceneError(at != scene.locations.end() ? at->second
+                                                     : SourceLocation{scene.path, 1, 1},
+                         key, o.str());
+    }
+}
+
 BuiltScene build_checked(const LoadedScene& scene) {
     try {
-        return build_particles(scene.spec);
+        BuiltScene built = build_particles(scene.spec);
+        check_initial_state(scene, built.particles);
+        return built;
     } catch (const GeometryError& e) {
         auto it = scene.locations.find(e.label + "." + e.key);
         if (it == scene.locations.end())

@@ -43,8 +43,12 @@ struct LoadedScene {
 /// on top of the file; their errors name the --set argument.
 LoadedScene read_scene(const std::string& path, const std::vector<std::string>& overrides = {});
 
-/// Build the particles, turning a GeometryError into a SceneError at the offending item.
+/// Build the particles, turning a GeometryError into a SceneError at the offending item,
+/// and check the initial state against the scene's [limits] (check_initial_state).
 BuiltScene build_checked(const LoadedScene& scene);
+
+/// A SceneError at limits.max/min_density_ratio if an initial fluid particle is outside it.
+void check_initial_state(const LoadedScene& scene, const Particles& particles);
 
 /// The resolved scene as TOML: every default filled in, readable by read_scene.
 std::string resolved_toml(const SceneSpec& spec, const std::string& git_revision);

@@ -90,7 +90,10 @@ TEST_CASE("command-line overrides (set key=value) apply, and their errors name t
         {"time.ennd=1", "time.ennd"},
         {"foo.bar=1", "foo"},
         {"physics.gravity=[0]", "physics.gravity"},
-        {"fluid[0].box_max=[1.0, 1.5]", "fluid[0].box_min/box_max"}};
+        {"fluid[0].box_max=[1.0, 1.5]", "fluid[0].box_min/box_max"},
+        {"output.fields=[\"velocity\", \"bogus\"]", "output.fields"},
+        {"output.fields=[1]", "output.fields"},
+        {"phase=[1]", "phase[0]"}};
     for (const auto& [set, key] : sets) {
         INFO(set);
         try {
