@@ -224,7 +224,7 @@ int run_self(std::vector<std::string> args) {
 /// reference file of the case, headline metric, optional tolerance; read strictly by
 /// read_expect, expect.hpp); writes the metrics of all of them as one JSON object (default
 /// RUN/metrics.json). Exit 1 if a tolerance fails.
-int compare_case(const fs::path& run, const fs::path& case_dir, fs::path json_out, bool quiet) {
+int compare_case(const fs::path& run, const fs::path& case_dir, fs::path json_out) {
     const fs::path expect = case_dir / "expect.toml";
     const std::vector<ExpectMetric> metrics = read_expect(expect);
     if (json_out.empty())
@@ -260,13 +260,12 @@ int compare_case(const fs::path& run, const fs::path& case_dir, fs::path json_ou
         const double value = metric_value(r, error);
         const bool pass = std::isnan(tolerance) || value <= tolerance;
         all_pass = all_pass && pass;
-        if (!quiet)
-            std::cout << "compare --case: " << name << ": " << error << " " << fmt(value)
-                      << (std::isnan(tolerance)
-                              ? ""
-                              : (pass ? " <= " : " > ") + std::string("tolerance ") +
-                                    fmt(tolerance) + (pass ? " PASS" : " FAIL"))
-                      << " (" << r.n << " points)\n";
+        // The verdict is the command's result, not progress: -q does not hide it.
+        std::cout << "compare --case: " << name << ": " << error << " " << fmt(value)
+                  << (std::isnan(tolerance) ? ""
+                                            : (pass ? " <= " : " > ") + std::string("tolerance ") +
+                                                  fmt(tolerance) + (pass ? " PASS" : " FAIL"))
+                  << " (" << r.n << " points)\n";
         j << (first ? "" : ",") << "\n    \"" << name << "\": {\"n\": " << r.n
           << ", \"rmse\": " << json_number(r.rmse) << ", \"max_abs\": " << json_number(r.max_abs)
           << ", \"mean_rel\": " << json_number(r.mean_rel)
@@ -401,7 +400,7 @@ int main(int argc, char** argv) {
         if (!case_dir.empty()) {
             if (run_dir.empty())
                 throw PostError("compare --case needs the RUN folder");
-            exit_code = compare_case(run_dir, case_dir, json, quiet);
+            exit_code = compare_case(run_dir, case_dir, json);
             return;
         }
         if (curve.empty() == quantity.empty())

@@ -6,7 +6,9 @@ bin=$1 post=$2 src=$3 work=$4
 rm -rf "$work" && mkdir -p "$work"
 "$bin" run "$src/cases/dambreak_martin_moyce/scene.toml" -o "$work/run" -q \
     --set discretisation.dx=0.0028575 --set time.end=0.12 --set time.output_interval=0.01
-"$post" -q compare "$work/run" --case "$src/cases/dambreak_martin_moyce"
+"$post" -q compare "$work/run" --case "$src/cases/dambreak_martin_moyce" > "$work/verdict.txt"
+# -q silences progress, not the verdict.
+grep -q '^compare --case: front: .* PASS' "$work/verdict.txt" || { cat "$work/verdict.txt"; exit 1; }
 grep -q '"front"' "$work/run/metrics.json"
 grep -q '"pass": true' "$work/run/metrics.json"
 # A case whose tolerance the run cannot meet: exit code 1, metrics.json says so.
