@@ -313,7 +313,8 @@ CLI::App* add_sweep_subcommand(CLI::App& app, SweepOptions& o) {
     CLI::App* s = app.add_subcommand(
         "sweep", "Run every combination of --vary values as its own `sedisph run`, measure each "
                  "against the case's reference (expect.toml), and write sweep.csv, sweep.md and "
-                 "pareto.png (docs/speed-accuracy.md)");
+                 "pareto.png (without an expect.toml: the runs are timed only, no pareto.png; "
+                 "docs/speed-accuracy.md)");
     s->add_option("scene", o.scene, "Scene file (TOML)")->required();
     s->add_option("--vary", o.vary,
                   "key=v1,v2,... (repeatable; every combination is run; values are TOML as "
@@ -372,6 +373,11 @@ int run_sweep(const SweepOptions& o) {
             o.metrics_dir.empty() ? scene_path.parent_path() : fs::absolute(o.metrics_dir);
         if (!o.metrics_dir.empty() || fs::exists(case_dir / "expect.toml"))
             metrics = read_expect(case_dir);
+        else if (!o.list_commands)
+            std::cout << "sweep: no expect.toml in " << case_dir.string()
+                      << " and no --metrics: runs are timed, not measured (no error columns, "
+                         "no pareto.png)"
+                      << std::endl;
     } catch (const std::exception& e) {
         std::cerr << "error: " << e.what() << "\n";
         return exit_bad_input;
