@@ -527,6 +527,8 @@ int run_scene(const LoadedScene& loaded, const RunOptions& opt) {
         return exit_bad_input;
     }
     const SceneSpec resolved = resolve_built(loaded.spec, sim->built());
+    for (const std::string& w : geometry_warnings(loaded, sim->built()))
+        std::cerr << "warning: " << w << "\n";
     try {
         check_initial_state(loaded, sim->particles());
     } catch (const SceneError& e) {

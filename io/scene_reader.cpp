@@ -1028,6 +1028,23 @@ void check_initial_state(const LoadedScene& scene, const Particles& P) {
     }
 }
 
+std::vector<std::string> geometry_warnings(const LoadedScene& scene, const BuiltScene& built) {
+    std::vector<std::string> out;
+    for (const BuiltScene::Warning& w : built.warnings) {
+        auto it = scene.locations.find(w.label + "." + w.key);
+        if (it == scene.locations.end())
+            it = scene.locations.find(w.label);
+        const SourceLocation where =
+            it != scene.locations.end() ? it->second : SourceLocation{scene.path, 1, 1};
+        const auto name = scene.key_names.find(w.label + "." + w.key);
+        out.push_back(
+            SceneError(where, name != scene.key_names.end() ? name->second : w.label + "." + w.key,
+                       w.message)
+                .what());
+    }
+    return out;
+}
+
 BuiltScene build_checked(const LoadedScene& scene) {
     try {
         BuiltScene built = build_particles(scene.spec);

@@ -47,6 +47,9 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
 /// and check the initial state against the scene's [limits] (check_initial_state).
 BuiltScene build_checked(const LoadedScene& scene);
 
+/// The builder's warnings (BuiltScene::warnings) as "file:line:column: key: message".
+std::vector<std::string> geometry_warnings(const LoadedScene& scene, const BuiltScene& built);
+
 /// A SceneError at limits.max/min_density_ratio if an initial fluid particle is outside it.
 void check_initial_state(const LoadedScene& scene, const Particles& particles);
 

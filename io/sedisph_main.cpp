@@ -86,6 +86,8 @@ int main(int argc, char** argv) {
             std::cerr << "warning: " << w << "\n";
         if (*check) {
             const BuiltScene built = io::build_checked(scene);
+            for (const std::string& w : io::geometry_warnings(scene, built))
+                std::cerr << "warning: " << w << "\n";
             // The values the run will use: the wall spacing, layers and still-water level
             // that the scene left to the builder, as scene.resolved.toml will hold them.
             std::cout << io::resolved_toml(io::resolve_built(scene.spec, built),

@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace sedisph {
@@ -45,6 +47,12 @@ std::string fmt(Vec2 p) {
     return o.str();
 }
 
+std::string fmt(real v) {
+    std::ostringstream o;
+    o << v;
+    return o.str();
+}
+
 /// Particles along one polyline, offset by `offset` against the fluid-side normal,
 /// with spacing close to `spacing`. Returns positions and unit normals.
 void polyline_particles(const std::vector<Vec2>& pts, bool flip, real offset, real spacing,
@@ -80,6 +88,104 @@ void polyline_particles(const std::vector<Vec2>& pts, bool flip, real offset, re
     }
 }
 
+/// Which side of the walls a point is on. Each wall segment has its fluid-side normal;
+/// a point's side is that of its nearest segment, with the angle-weighted pseudo-normal
+/// of the two segments where the nearest point is the vertex between them, so that the
+/// sign is right around corners of closed and open polylines alike (Baerentzen & Aanaes
+/// 2005, IEEE TVCG 11:243).
+class WallSides {
+  public:
+    explicit WallSides(const std::vector<WallSpec>& walls) {
+        for (std::size_t w = 0; w < walls.size(); ++w) {
+            const auto& pts = walls[w].points;
+            const std::size_t first = segs_.size();
+            for (std::size_t k = 1; k < pts.size(); ++k) {
+                const Vec2 t = pts[k] - pts[k - 1];
+                Vec2 n = left_normal(t) / norm(t);
+                segs_.push_back({pts[k - 1],
+                                 pts[k],
+                                 walls[w].flip_normal ? -n : n,
+                                 {},
+                                 {},
+                                 static_cast<int>(w)});
+            }
+            for (std::size_t s = first; s < segs_.size(); ++s) {
+                const bool start = s == first, end = s + 1 == segs_.size();
+                segs_[s].na = start ? segs_[s].n : pseudo(segs_[s - 1], segs_[s]);
+                segs_[s].nb = end ? segs_[s].n : pseudo(segs_[s], segs_[s + 1]);
+            }
+            first_.push_back(first);
+        }
+        first_.push_back(segs_.size());
+    }
+    /// The wall whose far side q is on, or -1: for each wall, the side of its segment
+    /// nearest to q, where the way from q to that nearest point crosses no other wall (a
+    /// node inside an obstacle standing on the bed is behind the obstacle although the
+    /// bed is nearer; water beyond one face of a two-faced gate is not behind the far face).
+    int behind(Vec2 q) const {
+        for (std::size_t w = 0; w + 1 < first_.size(); ++w) {
+            real best = std::numeric_limits<real>::infinity();
+            Vec2 c{}, n{};
+            for (std::size_t k = first_[w]; k < first_[w + 1]; ++k) {
+                const Seg& s = segs_[k];
+                const Vec2 t = s.b - s.a;
+                const real f = dot(q - s.a, t) / dot(t, t);
+                const Vec2 ck = s.a + std::clamp(f, real(0), real(1)) * t;
+                const real d = norm(q - ck);
+                if (d < best) {
+                    best = d;
+                    c = ck;
+                    n = f <= 0 ? s.na : f >= 1 ? s.nb : s.n;
+                }
+            }
+            if (!(dot(q - c, n) < 0))
+                continue;
+            bool hidden = false;
+            for (const Seg& s : segs_)
+                if (s.wall != static_cast<int>(w) && crosses(q, c, s.a, s.b)) {
+                    hidden = true;
+                    break;
+                }
+            if (!hidden)
+                return static_cast<int>(w);
+        }
+        return -1;
+    }
+    /// Whether q, projected onto some segment's extent, is closer than `band` to that
+    /// segment's line, on either side.
+    bool near_line(Vec2 q, real band) const {
+        for (const Seg& s : segs_) {
+            const Vec2 t = s.b - s.a;
+            const real f = dot(q - s.a, t) / dot(t, t);
+            if (f >= 0 && f <= 1 && std::abs(dot(q - s.a, s.n)) < band)
+                return true;
+        }
+        return false;
+    }
+
+  private:
+    struct Seg {
+        Vec2 a, b, n, na, nb;
+        int wall;
+    };
+    /// Whether segments pq and ab cross at a point inside both (touching does not count).
+    static bool crosses(Vec2 p, Vec2 q, Vec2 a, Vec2 b) {
+        const real d1 = cross(b - a, p - a), d2 = cross(b - a, q - a);
+        const real d3 = cross(q - p, a - p), d4 = cross(q - p, b - p);
+        return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) &&
+               ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
+    }
+    std::vector<std::size_t> first_; // segs_ index of each wall's first segment, and the end
+    static Vec2 pseudo(const Seg& s1, const Seg& s2) {
+        // The two normals weighted by the angle at the vertex (pi each for a straight
+        // line): in 2D the angles of the two sides are equal, so their sum.
+        const Vec2 m = s1.n + s2.n;
+        const real l = norm(m);
+        return l > 1e-12 ? m / l : s1.n;
+    }
+    std::vector<Seg> segs_;
+};
+
 } // namespace
 
 BuiltScene build_particles(const SceneSpec& scene) {
@@ -104,6 +210,8 @@ BuiltScene build_particles(const SceneSpec& scene) {
         }
         return false;
     };
+    const WallSides sides(scene.walls);
+    std::vector<std::size_t> behind_count(scene.walls.size(), 0);
 
     // --- fluid regions on their lattices
     std::vector<std::size_t> region_of;
@@ -126,13 +234,21 @@ BuiltScene build_particles(const SceneSpec& scene) {
         const auto j0 = static_cast<long>(std::floor(lo.y / dx + 1e-9));
         const auto i1 = static_cast<long>(std::ceil(hi.x / dx - 1e-9));
         const auto j1 = static_cast<long>(std::ceil(hi.y / dx - 1e-9));
-        std::size_t count = 0;
+        std::size_t count = 0, behind_here = 0;
+        std::fill(behind_count.begin(), behind_count.end(), 0);
         for (long j = j0; j < j1; ++j)
             for (long i = i0; i < i1; ++i) {
                 const Vec2 q{(static_cast<real>(i) + real(0.5)) * dx,
                              (static_cast<real>(j) + real(0.5)) * dx};
                 if (!point_in_polygon(q, reg.polygon) || too_close_to_wall(q))
                     continue;
+                // A node on the far side of its nearest wall is inside a solid (an obstacle
+                // the region was drawn across) or beyond a wall traced the wrong way.
+                if (const int w = sides.behind(q); w >= 0) {
+                    ++behind_count[static_cast<std::size_t>(w)];
+                    ++behind_here;
+                    continue;
+                }
                 for (std::size_t o = 0; o < r; ++o)
                     if (point_in_polygon(q, scene.fluids[o].polygon))
                         throw GeometryError(reg.label, "polygon",
@@ -142,10 +258,24 @@ BuiltScene build_particles(const SceneSpec& scene) {
                 region_of.push_back(r);
                 ++count;
             }
+        if (count == 0 && behind_here > 0)
+            throw GeometryError(reg.label, "polygon",
+                                "holds no particle: all " + std::to_string(behind_here) +
+                                    " of its lattice nodes lie behind a wall (on the side away "
+                                    "from the fluid; walls go anticlockwise around a tank, "
+                                    "clockwise around an obstacle, flip_normal reverses)");
         if (count == 0)
             throw GeometryError(reg.label, "polygon",
                                 "holds no particle at dx = " + std::to_string(dx) +
                                     " (region smaller than one spacing?)");
+        for (std::size_t w = 0; w < scene.walls.size(); ++w)
+            if (behind_count[w] > 0)
+                out.warnings.push_back(
+                    {reg.label, "polygon",
+                     std::to_string(behind_count[w]) + " of its lattice nodes lie behind " +
+                         scene.walls[w].label +
+                         " (inside a solid, or the wall is traced the wrong way: anticlockwise "
+                         "around a tank, clockwise around an obstacle) and are left empty"});
         out.region_area.push_back(polygon_area(reg.polygon));
         out.region_count.push_back(count);
     }
@@ -187,14 +317,55 @@ BuiltScene build_particles(const SceneSpec& scene) {
                           ? scene.wall_layers
                           : static_cast<int>(std::ceil(2 * scene.h() / dx - 1e-9));
     const real hswl = out.still_water_level;
-    for (const WallSpec& w : scene.walls) {
+    // Wall particles already placed, hashed on a grid of half the wall spacing: a layer
+    // particle within half a spacing of one of them (the layers of the faces of a solid
+    // thinner than the layers meet inside it) is left out.
+    std::map<std::pair<long, long>, std::vector<Vec2>> placed;
+    const real cell = real(0.5) * out.wall_spacing;
+    auto cell_of = [&](Vec2 r) {
+        return std::pair<long, long>{std::lround(r.x / cell), std::lround(r.y / cell)};
+    };
+    std::set<std::pair<long, long>> fluid_nodes; // lattice indices of the fluid particles
+    for (std::size_t i = 0; i < out.fluid_count; ++i)
+        fluid_nodes.insert(
+            {std::lround(P.x[i] / dx - real(0.5)), std::lround(P.y[i] / dx - real(0.5))});
+    auto near_fluid = [&](Vec2 r) {
+        const long ci = std::lround(r.x / dx - real(0.5)), cj = std::lround(r.y / dx - real(0.5));
+        for (long i = ci - 1; i <= ci + 1; ++i)
+            for (long j = cj - 1; j <= cj + 1; ++j)
+                if (fluid_nodes.count({i, j}) &&
+                    norm(r - Vec2{(static_cast<real>(i) + real(0.5)) * dx,
+                                  (static_cast<real>(j) + real(0.5)) * dx}) <
+                        real(0.5) * dx * (1 - 1e-6))
+                    return true;
+        return false;
+    };
+    auto already_placed = [&](Vec2 r) {
+        const auto [cx, cy] = cell_of(r);
+        for (long ix = cx - 1; ix <= cx + 1; ++ix)
+            for (long iy = cy - 1; iy <= cy + 1; ++iy)
+                if (auto it = placed.find({ix, iy}); it != placed.end())
+                    for (Vec2 o : it->second)
+                        if (norm(o - r) < real(0.5) * out.wall_spacing * (1 - 1e-6))
+                            return true;
+        return false;
+    };
+    for (std::size_t wi = 0; wi < scene.walls.size(); ++wi) {
+        const WallSpec& w = scene.walls[wi];
         std::vector<Vec2> pos, nrm;
         std::vector<real> depth;
+        std::vector<char> at_end;
         for (int k = 0; k < out.wall_layers; ++k) {
             const real offset = dynamic ? (static_cast<real>(k) + real(0.5)) * dx : 0;
+            const std::size_t first = pos.size();
             polyline_particles(w.points, w.flip_normal, offset, out.wall_spacing, pos, nrm);
             depth.resize(pos.size(), offset);
+            // The particles at the polyline's two ends (a gate's or an obstacle's foot on
+            // the bed) are where walls meet by design: never clipped.
+            at_end.resize(pos.size(), 0);
+            at_end[first] = at_end[pos.size() - 1] = 1;
         }
+        std::size_t clipped = 0;
         for (std::size_t q = 0; q < pos.size(); ++q) {
             Vec2 r = pos[q];
             if (scene.periodic_x) {
@@ -215,6 +386,15 @@ BuiltScene build_particles(const SceneSpec& scene) {
                         std::abs(P.x[k] - r.x) < 1e-6 * dx && std::abs(P.y[k] - r.y) < 1e-6 * dx;
                 if (duplicate)
                     continue;
+            }
+            // Layers are (k + 1/2) dx behind their own line. One within dx/2 of a wall line,
+            // on top of another wall particle or of a fluid particle belongs to a solid
+            // thinner than the layers (its other face, its other face's fluid).
+            if (dynamic && ((!at_end[q] &&
+                             (sides.near_line(r, real(0.5) * dx * (1 - 1e-6)) || near_fluid(r))) ||
+                            already_placed(r))) {
+                ++clipped;
+                continue;
             }
             if (!in_domain(scene, r))
                 throw GeometryError(w.label, "points",
@@ -261,6 +441,7 @@ BuiltScene build_particles(const SceneSpec& scene) {
             const real area = dynamic ? out.wall_spacing * dx : dx * dx;
             P.push_back_wall(r, nrm[q], rho_w, rho_w * area,
                              static_cast<std::int16_t>(w.motion_index));
+            placed[cell_of(r)].push_back(r);
             const std::size_t i = P.size() - 1, k = P.wall_index(i);
             P.phase[i] = ph;
             P.walls.wall_dist[k] = depth[q];
@@ -272,6 +453,16 @@ BuiltScene build_particles(const SceneSpec& scene) {
                                : zr <= real(0.02)            ? 1
                                                   : (zr <= 1 ? real(0.02) + (1 - zr) : real(0.02));
         }
+        if (clipped > 0)
+            out.warnings.push_back(
+                {w.label, "points",
+                 std::to_string(clipped) +
+                     " wall-layer particles come within dx/2 of a wall line, of another "
+                     "wall particle or of the fluid (walls that meet, or a solid thinner than "
+                     "the " +
+                     std::to_string(out.wall_layers) + " layers of " +
+                     fmt(static_cast<real>(out.wall_layers) * dx) +
+                     " m on each face) and are left out"});
     }
     out.wall_count = P.size() - out.fluid_count;
     return out;

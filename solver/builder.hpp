@@ -3,11 +3,15 @@
 //
 // Lattice: each fluid region is filled with points (x0 + (i+1/2) dx, y0 + (j+1/2) dx)
 // from the corner (x0, y0) of its bounding box, kept where they fall inside the polygon.
+// Nodes on the far side of their nearest wall (inside an obstacle the region was drawn
+// across, or beyond a wall traced the wrong way) are left empty, with a warning.
 // Walls: repulsive walls get one row of particles on the wall line, spacing
 // wall_spacing (default dx/2); dynamic walls get `wall_layers` rows at (k + 1/2) dx
 // behind the wall line, spacing dx, so fluid and wall particles sit on one lattice
 // (the wall surface is then half a spacing in front of the first wall row, as in
-// DualSPHysics).
+// DualSPHysics). A layer particle that comes within dx/2 of a wall line (the two faces
+// of a solid thinner than the layers) or onto another wall particle is left out, with a
+// warning; the particles at a polyline's two ends (a gate's foot on the bed) are kept.
 //
 // Initial density: in each vertical column of fluid particles the pressure is summed
 // from the top down, p_k = sum over particles above (rho0_j g dx) + rho0_k g dx / 2, and
@@ -44,6 +48,12 @@ struct BuiltScene {
     real y_bottom = 0;                     // bottom of the fluid at t = 0
     std::vector<real> region_area;         // polygon area of each fluid region
     std::vector<std::size_t> region_count; // particles in each fluid region
+    /// Geometry that was built but is probably not what the scene meant (lattice nodes
+    /// behind a wall, wall layers clipped in a thin solid), named like a GeometryError.
+    struct Warning {
+        std::string label, key, message;
+    };
+    std::vector<Warning> warnings;
 };
 
 bool point_in_polygon(Vec2 p, const std::vector<Vec2>& polygon);

@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -186,5 +187,64 @@ TEST_CASE("a dynamic wall particle carries the mass of the area it stands for", 
             if (b.particles.kind[i] == Kind::wall)
                 REQUIRE(double(b.particles.m[i]) ==
                         Approx(double(b.particles.rho[i]) * spacing * dx).epsilon(1e-12));
+    }
+}
+
+TEST_CASE("solids: no fluid inside an obstacle and no two particles closer than dx/2", "[scene]") {
+    // The slow, obvious check of the builder's clipping: every pair of particles, brute
+    // force. An obstacle thinner than its two faces' wall layers (0.05 m against 2 x 3
+    // layers of dx = 0.01 m, and 2 x 3 layers of 0.02 m), and a water box drawn across it.
+    const std::string path = (fs::path(SEDISPH_SOURCE_DIR) / "tests/scenes/obstacle.toml").string();
+    for (const std::vector<std::string>& sets : {std::vector<std::string>{},
+                                                 {"discretisation.dx=0.02"},
+                                                 {"fluid[0].box_max=[0.72, 0.4]"}}) {
+        INFO((sets.empty() ? std::string("as written") : sets[0]));
+        const io::LoadedScene scene = io::read_scene(path, sets);
+        const BuiltScene b = io::build_checked(scene);
+        const Particles& P = b.particles;
+        const double dx = scene.spec.dx;
+        double closest = 1e9;
+        for (std::size_t i = 0; i < P.size(); ++i)
+            for (std::size_t j = i + 1; j < P.size(); ++j)
+                closest =
+                    std::min(closest, double(norm(Vec2{P.x[i], P.y[i]} - Vec2{P.x[j], P.y[j]})));
+        CHECK(closest >= 0.5 * dx * (1 - 1e-6));
+        for (std::size_t i = 0; i < P.size(); ++i) {
+            if (P.kind[i] == Kind::fluid)
+                REQUIRE_FALSE((P.x[i] > 0.7 && P.x[i] < 0.75 && P.y[i] < 0.1));
+            // No wall particle on a face of the obstacle (its mirror point, for the mDBC
+            // wall pressure, would be on the dry side), except the feet on the bed.
+            else if (P.y[i] > 0.25 * dx && P.y[i] < 0.1)
+                REQUIRE((std::abs(P.x[i] - 0.7) >= 0.5 * dx * (1 - 1e-6) &&
+                         std::abs(P.x[i] - 0.75) >= 0.5 * dx * (1 - 1e-6)));
+        }
+        // The thin solid is reported; so is the water drawn across it.
+        const auto warnings = io::geometry_warnings(scene, b);
+        CHECK(std::any_of(warnings.begin(), warnings.end(), [](const std::string& w) {
+            return w.find("wall[1].points: ") != std::string::npos;
+        }));
+        CHECK(std::any_of(warnings.begin(), warnings.end(), [](const std::string& w) {
+                  return w.find("lie behind wall[1]") != std::string::npos;
+              }) == (sets.size() == 1 && sets[0].rfind("fluid", 0) == 0));
+    }
+    // A tank traced the wrong way round leaves every node of the water behind it: refused.
+    try {
+        io::build_checked(io::read_scene(path, {"wall[0].flip_normal=true"}));
+        FAIL("no error");
+    } catch (const io::SceneError& e) {
+        CHECK(e.key == "fluid[0].box_min/box_max");
+        CHECK(e.message.find("lie behind a wall") != std::string::npos);
+    }
+}
+
+TEST_CASE("the case scenes build without geometry warnings", "[scene]") {
+    for (const auto& entry : fs::directory_iterator(fs::path(SEDISPH_SOURCE_DIR) / "cases")) {
+        for (const auto& f : fs::directory_iterator(entry.path())) {
+            if (f.path().extension() != ".toml" || f.path().filename() == "expect.toml")
+                continue;
+            INFO(f.path().string());
+            const io::LoadedScene scene = io::read_scene(f.path().string());
+            CHECK(io::geometry_warnings(scene, io::build_checked(scene)).empty());
+        }
     }
 }
