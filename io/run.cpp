@@ -293,6 +293,8 @@ int run_loop(Simulation& sim, const fs::path& dir, bool quiet, int threads, RunS
 
     std::string status = "completed";
     int code = exit_ok;
+    const std::size_t removed_at_start = sim.removed();
+    bool warned_removed = false;
     std::string fault_message;
     try {
         if (fresh) {
@@ -343,6 +345,16 @@ int run_loop(Simulation& sim, const fs::path& dir, bool quiet, int threads, RunS
                 s.checkpoint_every > 0 &&
                 sim.time() >= static_cast<double>(s.next_checkpoint) * s.checkpoint_every - eps_t;
             if (at_frame || at_log || at_checkpoint) {
+                // Removal is not a fault, but a flow that leaves the domain usually means the
+                // domain is too small: said once, when it first happens (and at the end).
+                if (!warned_removed && sim.removed() > removed_at_start) {
+                    warned_removed = true;
+                    std::cerr << "warning: by t = " << num(sim.time()) << " s "
+                              << sim.removed() - removed_at_start
+                              << " particle(s) left the domain and were removed (log.csv "
+                                 "`removed`); enlarge [domain] if the flow should stay in it"
+                              << std::endl;
+                }
                 auto f = sim.check_state();
                 const bool invalid = f.has_value();
                 if (!f)
@@ -495,9 +507,12 @@ int run_loop(Simulation& sim, const fs::path& dir, bool quiet, int threads, RunS
         std::cerr << "error: " << fault_message << "\n";
     if (!quiet)
         std::cout << "sedisph: " << status << ": " << sim.steps() << " steps, " << s.frames.size()
-                  << " frames, " << hms(wall_s) << " wall, " << num(std::round(psps))
-                  << " particle-steps/s on " << threads << " thread(s) -> " << dir.string()
-                  << "/run.pvd" << std::endl;
+                  << " frames, "
+                  << (sim.removed() > 0
+                          ? std::to_string(sim.removed()) + " particle(s) left the domain, "
+                          : std::string())
+                  << hms(wall_s) << " wall, " << num(std::round(psps)) << " particle-steps/s on "
+                  << threads << " thread(s) -> " << dir.string() << "/run.pvd" << std::endl;
     return code;
 }
 

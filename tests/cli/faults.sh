@@ -22,8 +22,13 @@ frames_valid() { # run folder, expected number of frames
 last_removed() { tail -n 1 "$1/log.csv" | cut -d, -f6; }
 
 # 1. The front runs off the end of the floor: particles removed, run completes.
-"$bin" run "$src/tests/scenes/escape.toml" -o "$work/escape"
+"$bin" run "$src/tests/scenes/escape.toml" -o "$work/escape" > "$work/escape.txt" 2> "$work/escape_err.txt"
 [[ $(last_removed "$work/escape") -gt 0 ]] || { echo "log.csv reports no removed particle"; exit 1; }
+# ... and says so: once on stderr when it starts, and in the closing line.
+[[ $(grep -c "particle(s) left the domain and were removed" "$work/escape_err.txt") == 1 ]] ||
+    { cat "$work/escape_err.txt"; exit 1; }
+grep -q "^sedisph: completed: .* $(last_removed "$work/escape") particle(s) left the domain" "$work/escape.txt" ||
+    { cat "$work/escape.txt"; exit 1; }
 grep -Eq '"removed_particles": [1-9]' "$work/escape/summary.json"
 grep -q '"status": "completed"' "$work/escape/summary.json"
 frames_valid "$work/escape" 7
