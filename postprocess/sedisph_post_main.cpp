@@ -685,8 +685,16 @@ int main(int argc, char** argv) {
         const Run run = open_run(run_dir);
         const fs::path file = run.dir / "view.py";
         write_text_atomically(file, paraview_script(run));
+        // Debian 12's python3-paraview cannot be installed beside libvtk9-dev, so
+        // scripts/install-deps.sh unpacks it under /opt/sedisph; pvbatch finds its modules
+        // only through PYTHONPATH, and a screenshot without a display needs xvfb-run.
+        const fs::path site = "/opt/sedisph/python3-paraview/usr/lib/python3/dist-packages";
+        const std::string env =
+            fs::is_directory(site) ? "PYTHONPATH=" + site.string() + " " : std::string();
         std::cout << "wrote " << file.string() << "\n  paraview --script=" << file.string()
-                  << "\n  pvbatch " << file.string() << " --screenshot out.png [--time T]\n";
+                  << "\n  " << env << "pvbatch " << file.string() << " --check"
+                  << "\n  xvfb-run -a env " << env << "pvbatch " << file.string()
+                  << " --screenshot out.png [--time T]\n";
     });
 
     try {

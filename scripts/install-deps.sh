@@ -6,7 +6,7 @@ SUDO=""
 [[ $(id -u) == 0 ]] || SUDO=sudo
 pkgs=(build-essential cmake ninja-build git
       libvtk9-dev python3-vtk9 libtbb-dev libeigen3-dev libcli11-dev catch2 libtomlplusplus-dev
-      python3-numpy python3-matplotlib clang-format paraview)
+      python3-numpy python3-matplotlib clang-format paraview xvfb xauth)
 missing=()
 for p in "${pkgs[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
