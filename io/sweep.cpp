@@ -538,6 +538,29 @@ int run_sweep(const SweepOptions& o) {
         }
         return "";
     };
+    // --collect with metrics the runs were not measured with (a --metrics given only now):
+    // measure them now, as a live sweep would have, rather than tabulate nan.
+    if (o.collect && !metrics.empty())
+        for (Case& c : cases) {
+            const fs::path sj = c.dir / "summary.json";
+            bool unmeasured = false;
+            for (const Metric& m : metrics)
+                unmeasured = unmeasured || !fs::exists(c.dir / ("metric_" + m.name + ".json"));
+            if (!unmeasured || !fs::exists(sj) || !label_mismatch(c).empty())
+                continue;
+            const std::string status = json_raw(read_text(sj), "status").value_or("");
+            if (status != "completed" && status != "fault")
+                continue;
+            fs::create_directories(out / "logs", ec);
+            const fs::path log = out / "logs" / (c.name + ".log");
+            for (std::size_t k = 1; k < c.commands.size(); ++k)
+                if (spawn_wait(c.commands[k], log) != 0)
+                    c.metric_failed = true;
+            std::cout << "sweep: " << c.name << ": measured now (no metric file in the run)"
+                      << (c.metric_failed ? ", metric failed (see logs/" + c.name + ".log)" : "")
+                      << std::endl;
+        }
+
     // Tabulate from the run folders (so --collect and a live sweep give the same table).
     struct Row {
         std::string status;

@@ -80,6 +80,20 @@ table = [l for l in open(sys.argv[2]) if l.startswith("|")]
 cells = {len(re.split(r"(?<!\\)\|", l.strip())) for l in table}
 assert len(table) == 5 and len(cells) == 1, table
 PY
+    # A scene with no expect.toml beside it: the sweep says it only times the runs; a later
+    # --collect --metrics CASE measures the runs it finds, as the live sweep would have.
+    mkdir -p "$work/own" && cp "$scene" "$work/own/scene.toml"
+    "$bin" sweep "$work/own/scene.toml" --vary time.cfl=0.2 -o "$work/own/s" --threads 1 > "$work/own.txt"
+    grep -q "no expect.toml in .* and no --metrics" "$work/own.txt" || { cat "$work/own.txt"; exit 1; }
+    [[ ! -e $work/own/s/pareto.png ]]
+    "$bin" sweep "$work/own/scene.toml" --vary time.cfl=0.2 -o "$work/own/s" --collect \
+        --metrics "$src/tests/sweep/tiny" > "$work/own.txt"
+    grep -q "r000: measured now" "$work/own.txt" || { cat "$work/own.txt"; exit 1; }
+    /usr/bin/python3 - "$work/own/s/sweep.csv" << 'PY'
+import csv, math, sys
+r = list(csv.DictReader(open(sys.argv[1])))[0]
+assert r["error_name"] == "pressure_mean_rel" and math.isfinite(float(r["error"])), r
+PY
     # SIGINT to the sweep alone: the run in progress is stopped (exit 130, a last frame),
     # no further run starts, the table is written, and the sweep exits 130.
     "$bin" sweep "$scene" --vary time.end=20,21,22 -o "$work/int" --threads 1 > "$work/int.txt" &
