@@ -88,11 +88,13 @@ void polyline_particles(const std::vector<Vec2>& pts, bool flip, real offset, re
     }
 }
 
-/// Which side of the walls a point is on. Each wall segment has its fluid-side normal;
-/// a point's side is that of its nearest segment, with the angle-weighted pseudo-normal
-/// of the two segments where the nearest point is the vertex between them, so that the
-/// sign is right around corners of closed and open polylines alike (Baerentzen & Aanaes
-/// 2005, IEEE TVCG 11:243).
+/// Which side of the walls a point is on. Each wall segment has its fluid-side normal; a
+/// point's side of one wall is that of the wall's segment nearest to it, with the
+/// pseudo-normal of the two segments where the nearest point is the vertex between them,
+/// so that the sign is right around corners (Baerentzen & Aanaes 2005, IEEE TVCG 11:243;
+/// in 2D the angle weights of the two sides are equal). A point that sees the back of a
+/// wall (no other wall in between) is inside a solid: a wall has fluid on one side only,
+/// so a plate with water on both sides is two walls back to back.
 class WallSides {
   public:
     explicit WallSides(const std::vector<WallSpec>& walls) {
@@ -177,8 +179,6 @@ class WallSides {
     }
     std::vector<std::size_t> first_; // segs_ index of each wall's first segment, and the end
     static Vec2 pseudo(const Seg& s1, const Seg& s2) {
-        // The two normals weighted by the angle at the vertex (pi each for a straight
-        // line): in 2D the angles of the two sides are equal, so their sum.
         const Vec2 m = s1.n + s2.n;
         const real l = norm(m);
         return l > 1e-12 ? m / l : s1.n;
