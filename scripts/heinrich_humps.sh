@@ -7,7 +7,7 @@
 # (scripts/heinrich_results.py humps()), and writes
 # cases/submerged_landslide_heinrich/humps.md and docs/figures/heinrich_humps.png.
 #   scripts/heinrich_humps.sh [--reuse]
-# About 35 minutes on 2 cores (19 runs of ~45 s and two of ~8 min at dx = 0.01 m).
+# About 40 minutes on 2 cores (22 runs of ~45 s and two of ~8 min at dx = 0.01 m).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=build/bin
@@ -43,6 +43,9 @@ variants=(
     "gate_2|the same gate lifted at 2 m/s (0.33 s)|@gate=2"
     "gate_4|the same gate lifted at 4 m/s (0.16 s)|@gate=4"
     "gate_1_dx_0.01|the 1 m/s gate at dx = 0.01 m (a gate 4 cm thick)|@gate=1 discretisation.dx=0.01"
+    "cohesion_300|cohesion c 0 -> 300 Pa: a strength that does not vanish with depth, so the wedge's thin upper end could stay while its thick part flows|phase[1].cohesion=300"
+    "cohesion_1000|cohesion c 0 -> 1000 Pa|phase[1].cohesion=1000"
+    "bingham_1000|a Bingham yield stress in place of friction: phi = 0, tau_y = c = 1000 Pa|phase[1].friction_angle=0 phase[1].cohesion=1000"
 )
 # The wedge held by a gate on its vertical face that is lifted at V m/s. The gate is two
 # back-to-back walls, free-slip, with two layers of particles each (4 dx = 0.08 m thick at
