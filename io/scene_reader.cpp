@@ -1028,20 +1028,25 @@ void check_initial_state(const LoadedScene& scene, const Particles& P) {
     }
 }
 
+namespace {
+/// A builder finding (label, key, message) as a SceneError at the scene item it names.
+SceneError located(const LoadedScene& scene, const std::string& label, const std::string& key,
+                   const std::string& message) {
+    auto it = scene.locations.find(label + "." + key);
+    if (it == scene.locations.end())
+        it = scene.locations.find(label);
+    const SourceLocation where =
+        it != scene.locations.end() ? it->second : SourceLocation{scene.path, 1, 1};
+    const auto name = scene.key_names.find(label + "." + key);
+    return SceneError(where, name != scene.key_names.end() ? name->second : label + "." + key,
+                      message);
+}
+} // namespace
+
 std::vector<std::string> geometry_warnings(const LoadedScene& scene, const BuiltScene& built) {
     std::vector<std::string> out;
-    for (const BuiltScene::Warning& w : built.warnings) {
-        auto it = scene.locations.find(w.label + "." + w.key);
-        if (it == scene.locations.end())
-            it = scene.locations.find(w.label);
-        const SourceLocation where =
-            it != scene.locations.end() ? it->second : SourceLocation{scene.path, 1, 1};
-        const auto name = scene.key_names.find(w.label + "." + w.key);
-        out.push_back(
-            SceneError(where, name != scene.key_names.end() ? name->second : w.label + "." + w.key,
-                       w.message)
-                .what());
-    }
+    for (const BuiltScene::Warning& w : built.warnings)
+        out.push_back(located(scene, w.label, w.key, w.message).what());
     return out;
 }
 
@@ -1051,14 +1056,7 @@ BuiltScene build_checked(const LoadedScene& scene) {
         check_initial_state(scene, built.particles);
         return built;
     } catch (const GeometryError& e) {
-        auto it = scene.locations.find(e.label + "." + e.key);
-        if (it == scene.locations.end())
-            it = scene.locations.find(e.label);
-        const SourceLocation where =
-            it != scene.locations.end() ? it->second : SourceLocation{scene.path, 1, 1};
-        const auto name = scene.key_names.find(e.label + "." + e.key);
-        throw SceneError(
-            where, name != scene.key_names.end() ? name->second : e.label + "." + e.key, e.what());
+        throw located(scene, e.label, e.key, e.what());
     }
 }
 
