@@ -390,8 +390,8 @@ BuiltScene build_particles(const SceneSpec& scene) {
             // Layers are (k + 1/2) dx behind their own line. One within dx/2 of a wall line,
             // on top of another wall particle or of a fluid particle belongs to a solid
             // thinner than the layers (its other face, its other face's fluid).
-            if (dynamic && ((!at_end[q] &&
-                             (sides.near_line(r, real(0.5) * dx * (1 - 1e-6)) || near_fluid(r))) ||
+            if (dynamic && ((!at_end[q] && (sides.near_line(r, real(0.5) * dx * (1 - real(1e-6))) ||
+                                            near_fluid(r))) ||
                             already_placed(r))) {
                 ++clipped;
                 continue;
