@@ -153,6 +153,16 @@ class WallSides {
         }
         return -1;
     }
+    /// Whether q is closer than `d` to some wall segment.
+    bool within(Vec2 q, real d) const {
+        for (const Seg& s : segs_) {
+            const Vec2 t = s.b - s.a;
+            const real f = std::clamp(dot(q - s.a, t) / dot(t, t), real(0), real(1));
+            if (norm(q - (s.a + f * t)) < d)
+                return true;
+        }
+        return false;
+    }
     /// Whether q, projected onto some segment's extent, is closer than `band` to that
     /// segment's line, on either side.
     bool near_line(Vec2 q, real band) const {
@@ -197,20 +207,10 @@ BuiltScene build_particles(const SceneSpec& scene) {
     // A lattice node closer than dx/2 to a wall line is left empty: on a slope that is
     // not axis-aligned (45 degrees: nodes fall on the line itself) it would sit on top of
     // the first wall layer. Nodes of a box touching a wall are exactly dx/2 away: kept.
-    std::vector<std::pair<Vec2, Vec2>> wall_segments;
-    for (const WallSpec& w : scene.walls)
-        for (std::size_t k = 1; k < w.points.size(); ++k)
-            wall_segments.emplace_back(w.points[k - 1], w.points[k]);
-    auto too_close_to_wall = [&](Vec2 q) {
-        for (const auto& [a, b] : wall_segments) {
-            const Vec2 t = b - a;
-            const real f = std::clamp(dot(q - a, t) / dot(t, t), real(0), real(1));
-            if (norm(q - (a + f * t)) < 0.5 * dx * (1 - 1e-6))
-                return true;
-        }
-        return false;
-    };
     const WallSides sides(scene.walls);
+    auto too_close_to_wall = [&](Vec2 q) {
+        return sides.within(q, real(0.5) * dx * (1 - real(1e-6)));
+    };
     std::vector<std::size_t> behind_count(scene.walls.size(), 0);
 
     // --- fluid regions on their lattices
@@ -242,8 +242,8 @@ BuiltScene build_particles(const SceneSpec& scene) {
                              (static_cast<real>(j) + real(0.5)) * dx};
                 if (!point_in_polygon(q, reg.polygon) || too_close_to_wall(q))
                     continue;
-                // A node on the far side of its nearest wall is inside a solid (an obstacle
-                // the region was drawn across) or beyond a wall traced the wrong way.
+                // A node that sees the back of a wall is inside a solid (an obstacle the
+                // region was drawn across) or beyond a wall traced the wrong way.
                 if (const int w = sides.behind(q); w >= 0) {
                     ++behind_count[static_cast<std::size_t>(w)];
                     ++behind_here;
