@@ -126,24 +126,16 @@ std::uint64_t scene_fingerprint(SceneSpec s) {
 std::optional<StateFault> density_fault(const Simulation& sim) {
     const Particles& P = sim.particles();
     const SceneSpec& sc = sim.scene();
-    for (std::size_t i = 0; i < P.size(); ++i) {
-        if (P.kind[i] != Kind::fluid)
-            continue;
-        const real r = P.rho[i] / sc.phases[P.phase[i]].rho0;
-        if (r > sc.max_density_ratio)
-            return StateFault{P.id[i],
-                              "density ratio rho/rho0 above limits.max_density_ratio = " +
-                                  num(sc.max_density_ratio) + ":",
-                              r,
-                              {P.x[i], P.y[i]}};
-        if (r < sc.min_density_ratio)
-            return StateFault{P.id[i],
-                              "density ratio rho/rho0 below limits.min_density_ratio = " +
-                                  num(sc.min_density_ratio) + ":",
-                              r,
-                              {P.x[i], P.y[i]}};
-    }
-    return std::nullopt;
+    const auto b = density_breach(P, sc);
+    if (!b)
+        return std::nullopt;
+    return StateFault{P.id[b->index],
+                      b->above ? "density ratio rho/rho0 above limits.max_density_ratio = " +
+                                     num(sc.max_density_ratio) + ":"
+                               : "density ratio rho/rho0 below limits.min_density_ratio = " +
+                                     num(sc.min_density_ratio) + ":",
+                      b->ratio,
+                      {P.x[b->index], P.y[b->index]}};
 }
 
 /// Which particle sets the smallest step (for a dt_min fault): the rates of the current

@@ -1006,26 +1006,31 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
     return out;
 }
 
-void check_initial_state(const LoadedScene& scene, const Particles& P) {
-    // The initial density is hydrostatic (above rho0 at depth): limits tighter than that
-    // would stop the run at its first check, with frame 0 as its "last valid" frame.
+std::optional<DensityBreach> density_breach(const Particles& P, const SceneSpec& spec) {
     for (std::size_t i = 0; i < P.size(); ++i) {
         if (P.kind[i] != Kind::fluid)
             continue;
-        const real r = P.rho[i] / scene.spec.phases[P.phase[i]].rho0;
-        const bool above = r > scene.spec.max_density_ratio;
-        if (!above && !(r < scene.spec.min_density_ratio))
-            continue;
-        const std::string key = above ? "limits.max_density_ratio" : "limits.min_density_ratio";
-        const auto at = scene.locations.find(key);
-        std::ostringstream o;
-        o << "the initial state already breaks it: rho/rho0 = " << r << " on particle id "
-          << P.id[i] << " at (" << P.x[i] << ", " << P.y[i]
-          << ") (the initial density is hydrostatic)";
-        throw SceneError(at != scene.locations.end() ? at->second
-                                                     : SourceLocation{scene.path, 1, 1},
-                         key, o.str());
+        const real r = P.rho[i] / spec.phases[P.phase[i]].rho0;
+        if (r > spec.max_density_ratio || r < spec.min_density_ratio)
+            return DensityBreach{i, r > spec.max_density_ratio, r};
     }
+    return std::nullopt;
+}
+
+void check_initial_state(const LoadedScene& scene, const Particles& P) {
+    // The initial density is hydrostatic (above rho0 at depth): limits tighter than that
+    // would stop the run at its first check, with frame 0 as its "last valid" frame.
+    const auto b = density_breach(P, scene.spec);
+    if (!b)
+        return;
+    const std::string key = b->above ? "limits.max_density_ratio" : "limits.min_density_ratio";
+    const auto at = scene.locations.find(key);
+    std::ostringstream o;
+    o << "the initial state already breaks it: rho/rho0 = " << b->ratio << " on particle id "
+      << P.id[b->index] << " at (" << P.x[b->index] << ", " << P.y[b->index]
+      << ") (the initial density is hydrostatic)";
+    throw SceneError(at != scene.locations.end() ? at->second : SourceLocation{scene.path, 1, 1},
+                     key, o.str());
 }
 
 namespace {

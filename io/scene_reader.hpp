@@ -7,6 +7,7 @@
 #include "solver/scene.hpp"
 
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -49,6 +50,16 @@ BuiltScene build_checked(const LoadedScene& scene);
 
 /// The builder's warnings (BuiltScene::warnings) as "file:line:column: key: message".
 std::vector<std::string> geometry_warnings(const LoadedScene& scene, const BuiltScene& built);
+
+/// The first fluid particle (in index order) whose rho/rho0 is outside the scene's
+/// [limits]: the one test of the limits, at the start (check_initial_state) and during a
+/// run (io/run.cpp).
+struct DensityBreach {
+    std::size_t index;
+    bool above; // above limits.max_density_ratio, else below limits.min_density_ratio
+    real ratio;
+};
+std::optional<DensityBreach> density_breach(const Particles& particles, const SceneSpec& spec);
 
 /// A SceneError at limits.max/min_density_ratio if an initial fluid particle is outside it.
 void check_initial_state(const LoadedScene& scene, const Particles& particles);
