@@ -565,7 +565,7 @@ int run_sweep(const SweepOptions& o) {
     struct Row {
         std::string status;
         double wall = NAN, psps = NAN, rss = NAN, particles = NAN, steps = NAN, nb = NAN,
-               out_frac = NAN;
+               out_frac = NAN, removed = NAN;
         std::vector<std::array<double, 5>> m; // rmse, max_abs, mean_rel, max_rel, n
         double error = NAN;
         bool pareto = false;
@@ -596,6 +596,7 @@ int run_sweep(const SweepOptions& o) {
             r.steps = json_number(s, "steps");
             r.nb = json_number(s, "mean_neighbours");
             r.out_frac = json_number(s, "output_fraction");
+            r.removed = json_number(s, "removed_particles");
         } else {
             r.status = c.run_exit >= 0 ? "exit " + std::to_string(c.run_exit) : "missing";
         }
@@ -639,7 +640,7 @@ int run_sweep(const SweepOptions& o) {
     for (const auto& a : axes)
         csv << "," << a.key;
     csv << ",status,particles,steps,wall_seconds,particle_steps_per_second,peak_rss_bytes,"
-           "mean_neighbours,output_fraction,pair_evaluations";
+           "mean_neighbours,output_fraction,pair_evaluations,removed_particles";
     for (const auto& m : metrics)
         for (const char* q : {"rmse", "max_abs", "mean_rel", "max_rel", "n"})
             csv << "," << m.name << "_" << q;
@@ -651,7 +652,8 @@ int run_sweep(const SweepOptions& o) {
             csv << "," << csv_field(v);
         csv << "," << r.status << "," << fmt(r.particles, 10) << "," << fmt(r.steps, 10) << ","
             << fmt(r.wall, 6) << "," << fmt(r.psps, 6) << "," << fmt(r.rss, 10) << ","
-            << fmt(r.nb, 4) << "," << fmt(r.out_frac, 3) << "," << fmt(r.work(), 6);
+            << fmt(r.nb, 4) << "," << fmt(r.out_frac, 3) << "," << fmt(r.work(), 6) << ","
+            << fmt(r.removed, 10);
         for (const auto& m : r.m)
             for (double v : m)
                 csv << "," << fmt(v, 6);
@@ -671,16 +673,18 @@ int run_sweep(const SweepOptions& o) {
         md << " Error: `" << error_name << "` (sedisph-post compare against "
            << metrics[0].reference.filename().string() << ").";
     md << " Pair evaluations: particles x steps x 2 force evaluations x mean neighbours, the "
-          "deterministic work (wall times on a shared machine are noisy). P: on the Pareto front "
+          "deterministic work (wall times on a shared machine are noisy). Removed: particles that "
+          "left the domain (a run that loses many is not comparable). P: on the Pareto front "
           "of wall time (no other run is both faster and more accurate).\n\n|";
     for (const auto& a : axes)
         md << " " << md_cell(a.key) << " |";
-    md << " status | particles | steps | pair evaluations | wall [s] | particle-steps/s | peak "
-          "RSS [MB] |";
+    md << " status | particles | removed | steps | pair evaluations | wall [s] | particle-steps/s "
+          "| "
+          "peak RSS [MB] |";
     for (const auto& m : metrics)
         md << " " << m.name << " " << m.error << " | " << m.name << " max_rel |";
     md << " P |\n|";
-    for (std::size_t i = 0; i < axes.size() + 7 + 2 * metrics.size() + 1; ++i)
+    for (std::size_t i = 0; i < axes.size() + 8 + 2 * metrics.size() + 1; ++i)
         md << "---|";
     md << "\n";
     for (std::size_t k = 0; k < cases.size(); ++k) {
@@ -688,9 +692,9 @@ int run_sweep(const SweepOptions& o) {
         md << "|";
         for (const auto& v : cases[k].values)
             md << " " << md_cell(v) << " |";
-        md << " " << r.status << " | " << fmt(r.particles, 10) << " | " << fmt(r.steps, 10) << " | "
-           << fmt(r.work(), 3) << " | " << fmt(r.wall, 3) << " | " << fmt(r.psps, 3) << " | "
-           << fmt(r.rss / 1e6, 3) << " |";
+        md << " " << r.status << " | " << fmt(r.particles, 10) << " | " << fmt(r.removed, 10)
+           << " | " << fmt(r.steps, 10) << " | " << fmt(r.work(), 3) << " | " << fmt(r.wall, 3)
+           << " | " << fmt(r.psps, 3) << " | " << fmt(r.rss / 1e6, 3) << " |";
         for (std::size_t mi = 0; mi < metrics.size(); ++mi) {
             const auto* it =
                 std::find(std::begin(metric_keys), std::end(metric_keys), metrics[mi].error);

@@ -48,6 +48,8 @@ for r in rows:
     assert r["error_name"] == "pressure_mean_rel", r["error_name"]
     assert 0 <= e < 0.05, e
     assert float(r["particle_steps_per_second"]) > 0 and float(r["peak_rss_bytes"]) > 1e6
+    # A still tank loses no particle; the column is the run's summary.json count.
+    assert r["removed_particles"] == "0", r["removed_particles"]
 assert any(r["pareto"] == "1" for r in rows)
 print("metrics", [r["error"] for r in rows])
 PY
