@@ -29,7 +29,8 @@ int main(int argc, char** argv) {
     run->add_option("-o,--output", out_dir, "Run folder to create")->required();
     run->add_option("--set", sets,
                     "Override a scene value, e.g. --set time.end=0.2 --set phase[0].c0=30 "
-                    "(repeatable; values are TOML, bare words are strings)");
+                    "(repeatable; values are TOML, bare words are strings)")
+        ->allow_extra_args(false); // one value each, so `--set k=v SCENE` leaves SCENE alone
     run->add_option("--threads", opt.threads, "Worker threads (default: all cores)")
         ->check(CLI::Range(1, 1024));
     run->add_flag("--overwrite", opt.overwrite, "Replace an earlier run in the same folder");
@@ -60,7 +61,8 @@ int main(int argc, char** argv) {
     CLI::App* check = app.add_subcommand(
         "check", "Validate a scene, build its particles, and print the resolved scene");
     check->add_option("scene", scene_path, "Scene file (TOML)")->required();
-    check->add_option("--set", sets, "Override a scene value (as for run)");
+    check->add_option("--set", sets, "Override a scene value (as for run)")
+        ->allow_extra_args(false);
     io::SweepOptions sweep_opt;
     CLI::App* sweep = io::add_sweep_subcommand(app, sweep_opt);
 

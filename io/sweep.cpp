@@ -319,7 +319,8 @@ CLI::App* add_sweep_subcommand(CLI::App& app, SweepOptions& o) {
     s->add_option("--vary", o.vary,
                   "key=v1,v2,... (repeatable; every combination is run; values are TOML as "
                   "for run --set, commas inside [] or quotes do not split)")
-        ->required();
+        ->required()
+        ->allow_extra_args(false);
     s->add_option("-o,--output", o.out_dir, "Sweep folder (runs/rNNN, sweep.csv, ...)")->required();
     s->add_option("--jobs", o.jobs, "Runs at the same time (default 1)")->check(CLI::Range(1, 256));
     s->add_option("--threads", o.threads, "--threads of each run (default: all cores)")

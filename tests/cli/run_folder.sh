@@ -32,6 +32,9 @@ strip() { grep -v '^#' "$1" | grep -v '^git_revision' | grep -v '^$'; }
 diff <(strip "$work/check.toml") <(strip "$work/r1/scene.resolved.toml") ||
     { echo "sedisph check and scene.resolved.toml disagree"; exit 1; }
 grep -q '^layers = 3' "$work/check.toml"
+# `--set` takes one value each: written before the scene, it leaves the scene alone.
+"$bin" check "${common[@]:0:6}" "$scene" > "$work/check_first.toml"
+diff "$work/check.toml" "$work/check_first.toml" || { echo "--set before the scene differs"; exit 1; }
 # Refuses to overwrite without --overwrite, and keeps the old run.
 set +e; "$bin" run "$scene" -o "$work/r1" "${common[@]}" 2>"$work/err.txt"; rc=$?; set -e
 [[ $rc == 2 ]] || { echo "existing run folder without --overwrite: exit $rc, expected 2"; exit 1; }
