@@ -276,7 +276,21 @@ BuiltScene build_particles(const SceneSpec& scene) {
                          scene.walls[w].label +
                          " (inside a solid, or the wall is traced the wrong way: anticlockwise "
                          "around a tank, clockwise around an obstacle) and are left empty"});
-        out.region_area.push_back(polygon_area(reg.polygon));
+        // A lattice covers a region to within about half a spacing along its slanted edges
+        // (nodes closer than dx/2 to a wall are left out): a few percent at a sensible dx. A
+        // region the lattice misses by more than a tenth is too coarse for its mass to be
+        // what the scene draws (a slide's mass drives the wave it makes).
+        const real area = polygon_area(reg.polygon);
+        const real lattice = static_cast<real>(count) * dx * dx;
+        if (lattice < real(0.9) * area)
+            out.warnings.push_back(
+                {reg.label, "polygon",
+                 "its " + std::to_string(count) + " particles cover " + fmt(lattice) +
+                     " m^2 of the region's " + fmt(area) + " m^2 (" +
+                     std::to_string(static_cast<int>(std::lround(100 * (1 - lattice / area)))) +
+                     " % less, so its mass is that much smaller): dx = " + fmt(dx) +
+                     " m is coarse for this region"});
+        out.region_area.push_back(area);
         out.region_count.push_back(count);
     }
     out.fluid_count = P.size();

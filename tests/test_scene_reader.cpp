@@ -237,6 +237,27 @@ TEST_CASE("solids: no fluid inside an obstacle and no two particles closer than 
     }
 }
 
+TEST_CASE("a region the lattice covers by less than 90 % is reported", "[scene]") {
+    // The Heinrich wedge (0.21125 m^2, 0.65 m legs): at dx = 0.06 m its 45 particles cover
+    // 0.162 m^2, 23 % less; at dx = 0.05 m 0.195 m^2 (8 % less, no warning; the case's own
+    // dx = 0.02 m is 6 % less, in its README).
+    const std::string path =
+        (fs::path(SEDISPH_SOURCE_DIR) / "cases/submerged_landslide_heinrich/scene.toml").string();
+    const auto warnings = [&](const std::string& dx) {
+        const io::LoadedScene scene = io::read_scene(path, {"discretisation.dx=" + dx});
+        std::vector<std::string> out;
+        for (const std::string& m : io::geometry_warnings(scene, io::build_checked(scene)))
+            if (m.find("particles cover") != std::string::npos)
+                out.push_back(m);
+        return out;
+    };
+    const auto coarse = warnings("0.06");
+    REQUIRE(coarse.size() == 1);
+    CHECK(coarse[0].find("fluid[0].polygon: its 45 particles cover 0.162 m^2 of the region's "
+                         "0.21125 m^2 (23 % less") != std::string::npos);
+    CHECK(warnings("0.05").empty());
+}
+
 TEST_CASE("the case scenes build without geometry warnings", "[scene]") {
     for (const auto& entry : fs::directory_iterator(fs::path(SEDISPH_SOURCE_DIR) / "cases")) {
         for (const auto& f : fs::directory_iterator(entry.path())) {
