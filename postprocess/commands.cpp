@@ -113,14 +113,90 @@ Scaling martin_moyce(double a, double g) {
     return s;
 }
 
+namespace {
+/// The bed under each x: the wall surface (where the wall colour c_wall rises through 0.5)
+/// first met going down from above the phase. Found on columns dx/2 apart (a column with no
+/// particle of the phase within the support 2h is dry whatever its bed, and is not searched),
+/// by steps of dx (every wall is thicker than a spacing) and bisection to dx/64, and linearly
+/// interpolated between columns. NaN where no wall lies below.
+class Bed {
+  public:
+    Bed(const Frame& f, const Sampler& s, const std::function<bool(std::size_t)>& keep, double x0,
+        double x1)
+        : x0_(x0), d_(f.dx / 2) {
+        const double R = s.support();
+        const auto n = static_cast<std::size_t>(std::ceil((x1 - x0) / d_)) + 1;
+        std::vector<double> top(n, -HUGE_VAL); // highest particle of the phase within R
+        double y_min = HUGE_VAL;
+        for (std::size_t i = 0; i < f.size(); ++i) {
+            y_min = std::min(y_min, f.y[i]);
+            if (!keep(i))
+                continue;
+            const double a = std::ceil((f.x[i] - R - x0) / d_),
+                         b = std::floor((f.x[i] + R - x0) / d_);
+            for (double c = std::max(a, 0.0); c <= b && c < static_cast<double>(n); ++c)
+                top[static_cast<std::size_t>(c)] =
+                    std::max(top[static_cast<std::size_t>(c)], f.y[i]);
+        }
+        y_.assign(n, std::numeric_limits<double>::quiet_NaN());
+        const auto in_wall = [&](double x, double y) { return s.at(x, y).c_wall >= 0.5; };
+        for (std::size_t c = 0; c < n; ++c) {
+            if (top[c] == -HUGE_VAL)
+                continue;
+            const double x = x0 + static_cast<double>(c) * d_;
+            double y = top[c] + R;
+            while (y > y_min - R && in_wall(x, y)) // started inside a wall above the phase
+                y -= f.dx;
+            for (; y > y_min - R; y -= f.dx) {
+                if (!in_wall(x, y - f.dx))
+                    continue;
+                double out = y, in = y - f.dx;
+                for (int k = 0; k < 6; ++k) {
+                    const double mid = 0.5 * (out + in);
+                    (in_wall(x, mid) ? in : out) = mid;
+                }
+                y_[c] = 0.5 * (out + in);
+                break;
+            }
+        }
+    }
+    double at(double x) const {
+        const double u = (x - x0_) / d_;
+        if (!(u >= 0) || u > static_cast<double>(y_.size() - 1))
+            return std::numeric_limits<double>::quiet_NaN();
+        const auto c = std::min(static_cast<std::size_t>(u), y_.size() - 2);
+        const double t = u - static_cast<double>(c), a = y_[c], b = y_[c + 1];
+        if (std::isnan(a) || std::isnan(b))
+            return std::isnan(a) ? b : a; // at the edge of a wall-less stretch: the known one
+        return a + t * (b - a);
+    }
+
+  private:
+    double x0_, d_;
+    std::vector<double> y_;
+};
+} // namespace
+
+/// How far a point is wet with phase k, for the front: the fill of fluid of any phase, but
+/// no more than phase k's share of that fluid, min(F_fluid, c_k / c_fluid). With one phase it
+/// is F_k; where a sediment front is mixed with water at the bed, the phase must be the larger
+/// share of the fluid there (its own fill alone flickers about 0.5 through such a mixture).
+double bed_wetness(const Sample& p, int k) {
+    return p.c_fluid > 0
+               ? std::min(p.fill_fluid(), p.c_phase[static_cast<std::size_t>(k)] / p.c_fluid)
+               : 0.0;
+}
+
 FrontResult front_of(const Frame& f, const FrontOptions& o) {
     const int k = f.phase_index(o.phase);
     const auto keep = [&](std::size_t i) { return f.is_fluid(i) && f.phase_of(i) == k; };
     FrontResult r;
     r.time = f.time;
-    bool any = false;
+    bool any = false, walls = false;
     for (std::size_t i = 0; i < f.size() && !any; ++i)
         any = keep(i);
+    for (std::size_t i = 0; i < f.size() && !walls; ++i)
+        walls = f.is_wall(i);
     if (!any) {
         r.x_front = r.height = r.x_max = r.y_bed = nan_v;
         return r;
@@ -128,26 +204,50 @@ FrontResult front_of(const Frame& f, const FrontOptions& o) {
     const auto b = bounds(f, keep, 0);
     const Sampler s(f);
     const double step = f.dx / 10, R = s.support(), gap = o.max_gap_dx * f.dx;
-    r.y_bed = o.bed_y ? *o.bed_y : b[1] - f.dx / 2;
     r.x_max = b[2];
+    // The bed: the walls' surface under the phase (so a slope or an obstacle's top is bed),
+    // or a level, if given or if the frame has no walls (the lowest particle - dx/2).
+    std::optional<Bed> wall_bed;
+    if (!o.bed_y && walls)
+        wall_bed.emplace(f, s, keep, b[0] - 2 * R, b[2] + 2 * R);
+    const double level = o.bed_y ? *o.bed_y : b[1] - f.dx / 2;
+    const auto bed = [&](double x) { return wall_bed ? wall_bed->at(x) : level; };
 
     // A band of lines, not one: SPH particles may hover a particle gap or so above a wall
     // (boundary repulsion), so the thin tongue at the front can miss a single line.
     const auto band = range(f.dx / 2, R, f.dx / 4);
     const auto xs = range(b[0] - R, b[2] + R, step);
     std::vector<double> fx(xs.size(), 0.0);
-    for (std::size_t i = 0; i < xs.size(); ++i)
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+        const double yb = bed(xs[i]);
+        if (std::isnan(yb))
+            continue; // no wall below: not on the bed
         for (double dy : band)
-            fx[i] = std::max(fx[i], s.at(xs[i], r.y_bed + dy).fill_phase(k));
-    r.x_front = first_wet_end(xs, fx, 0.5, gap);
+            fx[i] = std::max(fx[i], bed_wetness(s.at(xs[i], yb + dy), k));
+    }
+    r.x_front = main_wet_end(xs, fx, 0.5, gap);
+    r.y_bed = std::isnan(r.x_front) ? nan_v : bed(r.x_front);
 
     const double x_back = o.back_x ? *o.back_x : b[0] - f.dx / 2;
-    const auto ys = range(r.y_bed + f.dx / 2, b[3] + R, step);
+    // The height: the top of the phase up the band (the largest fill of its lines at each
+    // level), above the band's lowest bed (on a level bed, the bed; the corner line, whose bed
+    // the back wall's own colour lifts, is not the lowest).
+    double y_back = nan_v;
+    for (double dxb : band) {
+        const double yb = bed(x_back + dxb);
+        if (!std::isnan(yb) && !(yb >= y_back))
+            y_back = yb;
+    }
+    if (std::isnan(y_back)) {
+        r.height = nan_v;
+        return r;
+    }
+    const auto ys = range(y_back + f.dx / 2, b[3] + R, step);
     std::vector<double> fy(ys.size(), 0.0);
     for (std::size_t i = 0; i < ys.size(); ++i)
         for (double dxb : band)
             fy[i] = std::max(fy[i], s.at(x_back + dxb, ys[i]).fill_phase(k));
-    r.height = first_wet_end(ys, fy, 0.5, gap) - r.y_bed;
+    r.height = first_wet_end(ys, fy, 0.5, gap) - y_back;
     return r;
 }
 
@@ -155,15 +255,16 @@ Table front_table(const Run& run, const FrontOptions& o, bool progress) {
     Table t;
     t.comments = {
         "sedisph-post front: run " + run.dir.string() + ", phase " + o.phase,
-        "method: fill fraction F = c_phase / (1 - c_wall) from plain SPH kernel sums "
-        "c = sum V_j W_ij (run's kernel); front = where max F over the bed band y_bed + [dx/2, 2h] "
-        "falls through 0.5, height = the same up the band x_back + [dx/2, 2h] "
-        "(docs/postprocess.md)",
+        "method: fill fractions F = c / (1 - c_wall) from plain SPH kernel sums "
+        "c = sum V_j W_ij (run's kernel); bed = the walls' surface (c_wall = 0.5) under the "
+        "phase; front = where max of min(F_fluid, c_phase / c_fluid) over the band bed + "
+        "[dx/2, 2h] falls through 0.5 at the end of the main wet stretch; height = the top of "
+        "F_phase up the band x_back + [dx/2, 2h] above the bed (docs/postprocess.md)",
         "time_s: frame time [s]",
         "x_front_m: front position [m]",
-        "height_back_m: height of the phase at the back (smallest-x) wall above y_bed [m]",
+        "height_back_m: height of the phase at the back (smallest-x) wall above the bed there [m]",
         "x_max_particle_m: largest x of a particle of the phase (raw, for comparison) [m]",
-        "y_bed_m: bed level used [m]",
+        "y_bed_m: bed height under the front [m]",
     };
     t.names = {"time_s", "x_front_m", "height_back_m", "x_max_particle_m", "y_bed_m"};
     if (o.scaling.active()) {

@@ -1,12 +1,16 @@
 // The computations behind the sedisph-post subcommands, as functions of a run folder that
 // return CSV tables (so the tests can call them without the command line). Methods:
-//  front:     F_bed(x) = max of the fill fraction F_phase (interpolate.hpp) over the band of
-//             heights y_bed + [dx/2, 2h] (y_bed = lowest particle of the phase - dx/2; a band
-//             because particles may hover about a spacing above a wall); the front is where
-//             F_bed falls through 0.5 at the end of the first wet run from the back, bridging
-//             dry gaps <= max_gap (lines.hpp: first_wet_end). The height at the back wall is
-//             the same up the band x_back + [dx/2, 2h] (x_back = leftmost particle - dx/2),
-//             minus y_bed.
+//  front:     the bed under each x is the walls' surface (c_wall rising through 0.5) first
+//             met going down from above the phase, so a slope or an obstacle's top is bed
+//             (a level y_bed instead if --bed-y is given or the frame has no walls: the
+//             lowest particle - dx/2); F_bed(x) = max over the band bed(x) + [dx/2, 2h] (a band
+//             because particles may hover about a spacing above a wall) of
+//             min(F_fluid, c_phase / c_fluid) (= F_phase with one phase; where sediment is
+//             mixed with water it must be the larger share); the front is where F_bed falls
+//             through 0.5 at the end of the wet run along x that holds the most of F_bed,
+//             bridging dry gaps <= max_gap (lines.hpp: main_wet_end). The height at the back
+//             wall is the top of F_phase = 0.5 up the band x_back + [dx/2, 2h] (x_back =
+//             leftmost particle - dx/2) above the band's lowest bed.
 //  surface:   0.5 iso-line of F_phase on a grid of spacing dx/2 around the phase, as ordered
 //             polylines, without the points inside walls (c_wall >= 0.5), on interfaces with
 //             other fluid phases (fill of all fluid F_fluid >= 0.75), and without the

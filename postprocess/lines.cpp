@@ -89,28 +89,65 @@ void orient_and_sort(std::vector<Polyline>& lines) {
                      [](const Polyline& a, const Polyline& b) { return length(a) > length(b); });
 }
 
-double first_wet_end(const std::vector<double>& s, const std::vector<double>& f, double iso,
-                     double max_gap) {
+namespace {
+/// The (merged) wet run that starts at the first wet sample at or after `from`: its last wet
+/// sample, and the sum of f over its wet samples. {n, 0} if there is none.
+std::pair<std::size_t, double> wet_run(const std::vector<double>& s, const std::vector<double>& f,
+                                       double iso, double max_gap, std::size_t& from) {
     const std::size_t n = s.size();
-    std::size_t k = 0;
+    std::size_t k = from;
     while (k < n && !(f[k] >= iso))
         ++k;
-    if (k == n)
-        return std::numeric_limits<double>::quiet_NaN();
+    if (k == n) {
+        from = n;
+        return {n, 0.0};
+    }
     std::size_t last_wet = k;
+    double sum = 0;
     for (; k < n; ++k) {
         if (f[k] >= iso) {
             last_wet = k;
+            sum += f[k];
             continue;
         }
         if (s[k] - s[last_wet] > max_gap)
             break;
     }
-    if (last_wet + 1 >= n)
+    from = k;
+    return {last_wet, sum};
+}
+
+/// Where f falls through iso after the wet sample last_wet (linear interpolation).
+double wet_end(const std::vector<double>& s, const std::vector<double>& f, double iso,
+               std::size_t last_wet) {
+    if (last_wet + 1 >= s.size())
         return s[last_wet];
     const double f0 = f[last_wet], f1 = f[last_wet + 1];
     const double t = f0 == f1 ? 0.0 : (f0 - iso) / (f0 - f1);
     return s[last_wet] + std::clamp(t, 0.0, 1.0) * (s[last_wet + 1] - s[last_wet]);
+}
+} // namespace
+
+double first_wet_end(const std::vector<double>& s, const std::vector<double>& f, double iso,
+                     double max_gap) {
+    std::size_t from = 0;
+    const auto [last_wet, sum] = wet_run(s, f, iso, max_gap, from);
+    return last_wet == s.size() ? std::numeric_limits<double>::quiet_NaN()
+                                : wet_end(s, f, iso, last_wet);
+}
+
+double main_wet_end(const std::vector<double>& s, const std::vector<double>& f, double iso,
+                    double max_gap) {
+    std::size_t from = 0, best = s.size();
+    double best_sum = 0;
+    while (from < s.size()) {
+        const auto [last_wet, sum] = wet_run(s, f, iso, max_gap, from);
+        if (last_wet != s.size() && sum > best_sum) {
+            best = last_wet;
+            best_sum = sum;
+        }
+    }
+    return best == s.size() ? std::numeric_limits<double>::quiet_NaN() : wet_end(s, f, iso, best);
 }
 
 } // namespace sedisph::post

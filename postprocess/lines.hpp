@@ -7,8 +7,10 @@
 // first_wet_end: along a sampled line s_0 < s_1 < ... with values f_k, the "wet" runs are the
 //   stretches with f >= iso; runs separated by dry gaps no longer than max_gap are merged, and
 //   the result is the end s* of the first (merged) run, located by linear interpolation of f
-//   between the last wet and the first dry sample. Used for the front (along the bed), the
-//   height at a wall and the wave-gauge elevation (up a vertical line).
+//   between the last wet and the first dry sample. Used for the height at a wall and the
+//   wave-gauge elevation (up a vertical line).
+// main_wet_end: the same end of the merged run that holds the most of f: the front along the
+//   bed, of the main body (not of grains left behind on a slope or a droplet ahead).
 #pragma once
 
 #include "interpolate.hpp"
@@ -35,5 +37,11 @@ double length(const Polyline& l);
 /// See above; NaN if no sample is wet.
 double first_wet_end(const std::vector<double>& s, const std::vector<double>& f, double iso,
                      double max_gap);
+
+/// The same end, of the (merged) run holding the most of f (sum of f over its wet samples) in
+/// place of the first: the front of the main body, not of particles left behind it or of a
+/// droplet ahead. NaN if no sample is wet.
+double main_wet_end(const std::vector<double>& s, const std::vector<double>& f, double iso,
+                    double max_gap);
 
 } // namespace sedisph::post

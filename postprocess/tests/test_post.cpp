@@ -164,7 +164,9 @@ TEST_CASE("post: front and back-wall height of a rectangle within 0.5 dx", "[pos
     const auto& r = t.rows[0];
     CHECK(std::abs(r[t.column("x_front_m")] - L) < 0.5 * dx);
     CHECK(std::abs(r[t.column("height_back_m")] - H) < 0.5 * dx);
-    CHECK(r[t.column("y_bed_m")] == Approx(0).margin(1e-12));
+    // The bed is the walls' c_wall = 0.5 level: the wall line itself on this lattice, to the
+    // bisection's dx/64.
+    CHECK(r[t.column("y_bed_m")] == Approx(0).margin(dx / 50));
     CHECK(r[t.column("Z")] == Approx(r[t.column("x_front_m")] / 0.05715));
     CHECK(t.rows[1][t.column("T")] == Approx(0.1 * std::sqrt(2 * 9.81 / 0.05715)));
 }
@@ -188,6 +190,81 @@ TEST_CASE("post: front ignores a detached droplet and survives a hovering tongue
     const Table t = front_table(open_run(dir), o, false);
     CHECK(std::abs(t.rows[0][1] - L) < 0.5 * dx);
     CHECK(std::abs(t.rows[1][1] - L) < 0.5 * dx);
+}
+
+TEST_CASE("post: main_wet_end takes the run holding the most, first_wet_end the first", "[post]") {
+    // samples 0.1 apart: a short stretch left behind (0.2-0.3), the main body (1.0-2.0) with
+    // a one-sample dry gap inside it, and a droplet ahead (3.0)
+    std::vector<double> s, f;
+    for (int k = 0; k <= 40; ++k) {
+        const double x = 0.1 * k;
+        s.push_back(x);
+        const bool wet = (x > 0.15 && x < 0.35) ||
+                         (x > 0.95 && x < 2.05 && std::abs(x - 1.5) > 0.05) ||
+                         std::abs(x - 3.0) < 0.05;
+        f.push_back(wet ? 1.0 : 0.0);
+    }
+    CHECK(first_wet_end(s, f, 0.5, 0.25) == Approx(0.35));
+    CHECK(main_wet_end(s, f, 0.5, 0.25) == Approx(2.05)); // the gap at 1.5 is bridged
+    CHECK(main_wet_end(s, f, 0.5, 0.05) == Approx(1.45)); // not bridged: a tie, the first kept
+    CHECK(std::isnan(main_wet_end(s, std::vector<double>(s.size(), 0.0), 0.5, 0.25)));
+}
+
+// A block of sediment lying on a 45-degree slope that runs down to a level bed: the bed the
+// front is measured along is the slope, not a level line through the block's lowest particle
+// (which put the front at the block's lowest corner region and jumped as the block slid).
+TEST_CASE("post: front of a block on a slope follows the slope", "[post]") {
+    const double y0 = 0.3; // slope y = y0 - x down to the level bed y = 0 at x = y0
+    const double T = 0.05; // block thickness normal to the slope
+    auto dist = [&](double x, double y) { return (y - (y0 - x)) / std::sqrt(2.0); };
+    for (const double x_end : {0.15, 0.22}) {
+        synth::Run r;
+        r.dx = dx;
+        r.h = 1.3 * dx;
+        r.phases = {"water", "sand"};
+        r.rho0 = {1000, 1950};
+        synth::Frame fr;
+        fr.particles = synth::lattice(
+            dx, 60, 40,
+            [&](double x, double y) {
+                const double d = dist(x, y);
+                // the block, and a few grains left behind 3 spacings up the slope
+                return ((x > 0.05 && x < x_end) || x < 0.02) && d >= 0.5 * dx && d < T;
+            },
+            1);
+        // three wall layers under the slope and under the bed beyond its foot
+        for (int k = 0; k < 3; ++k) {
+            const double off = (k + 0.5) * dx;
+            for (double u = 0; u < y0 * std::sqrt(2.0); u += dx) {
+                synth::P w;
+                w.x = u / std::sqrt(2.0) - off / std::sqrt(2.0);
+                w.y = y0 - u / std::sqrt(2.0) - off / std::sqrt(2.0);
+                w.m = w.rho * dx * dx;
+                w.kind = 1;
+                fr.particles.push_back(w);
+            }
+            for (double x = y0 + dx / 2; x < 0.6; x += dx) {
+                synth::P w;
+                w.x = x;
+                w.y = -off;
+                w.m = w.rho * dx * dx;
+                w.kind = 1;
+                fr.particles.push_back(w);
+            }
+        }
+        r.frames.push_back(fr);
+        const fs::path dir = scratch("slope_front");
+        synth::write(dir, r);
+        FrontOptions o;
+        o.phase = "sand";
+        const Table t = front_table(open_run(dir), o, false);
+        REQUIRE(t.rows.size() == 1);
+        // The block ends at x_end (a vertical face): the front is there within half a
+        // spacing, as on a level bed, and the bed under it is the slope. The grains behind
+        // are not the front (the first wet stretch from the back is theirs).
+        CHECK(std::abs(t.rows[0][t.column("x_front_m")] - x_end) < 0.5 * dx);
+        CHECK(std::abs(t.rows[0][t.column("y_bed_m")] - (y0 - x_end)) < 0.5 * dx);
+    }
 }
 
 TEST_CASE("post: field matches the linear velocity and pressure inside the fluid", "[post]") {
