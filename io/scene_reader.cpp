@@ -743,6 +743,7 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
             p.friction_angle = ph.in_range("friction_angle", 0.0, 89.0, 0.0);
             if (ph.has("bed_friction_angle"))
                 p.bed_friction_angle = ph.in_range("bed_friction_angle", 0.0, 89.0, 0.0);
+            ph.node("bed_friction_angle"); // optional, listed among the valid keys
             p.cohesion = ph.number("cohesion", 0.0);
             if (p.cohesion < 0)
                 ph.fail("cohesion", "must be >= 0 [Pa]");
