@@ -75,6 +75,8 @@ Table read_csv(const fs::path& file) {
     std::size_t lineno = 0;
     while (std::getline(in, line)) {
         ++lineno;
+        if (lineno == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0)
+            line.erase(0, 3); // a UTF-8 byte-order mark (spreadsheet exports), not part of a name
         const std::string s = trim(line);
         if (s.empty())
             continue;

@@ -42,12 +42,29 @@ Metrics compare_curves(std::vector<double> run_x, std::vector<double> run_y,
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t a, std::size_t b) { return run_x[a] < run_x[b]; });
-    std::vector<double> xs, ys;
-    for (std::size_t k : order)
-        if (std::isfinite(run_x[k]) && std::isfinite(run_y[k])) {
+    // Rows with a finite x are kept even where y is not a number (a frame without the
+    // phase): a reference point between such a row and its neighbour lies in a gap of the
+    // run curve and is not bridged by interpolating across it.
+    std::vector<double> xs, ys, all_x, all_y;
+    for (std::size_t k : order) {
+        if (!std::isfinite(run_x[k]))
+            continue;
+        all_x.push_back(run_x[k]);
+        all_y.push_back(run_y[k]);
+        if (std::isfinite(run_y[k])) {
             xs.push_back(run_x[k]);
             ys.push_back(run_y[k]);
         }
+    }
+    const auto in_gap = [&](double x) {
+        if (all_x.empty() || x < all_x.front() || x > all_x.back())
+            return false;
+        auto it = std::lower_bound(all_x.begin(), all_x.end(), x);
+        const auto k = static_cast<std::size_t>(it - all_x.begin());
+        if (all_x[k] == x)
+            return !std::isfinite(all_y[k]);
+        return !std::isfinite(all_y[k]) || !std::isfinite(all_y[k - 1]);
+    };
 
     Metrics m;
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -63,8 +80,16 @@ Metrics compare_curves(std::vector<double> run_x, std::vector<double> run_y,
             m.ref_peak_y = ref_y[i];
             m.ref_peak_x = ref_x[i];
         }
+        if (!std::isfinite(ref_x[i]) || !std::isfinite(ref_y[i])) {
+            ++m.n_ref_nan;
+            continue;
+        }
+        if (in_gap(ref_x[i])) {
+            ++m.n_gap;
+            continue;
+        }
         const double yr = interpolate_linear(xs, ys, ref_x[i]);
-        if (std::isnan(yr) || !std::isfinite(ref_y[i])) {
+        if (std::isnan(yr)) {
             ++m.n_outside;
             continue;
         }

@@ -1,6 +1,8 @@
 // Error metrics of a run curve y_run(x) against reference points (x_i, y_i).
 // The run curve is sorted by x and interpolated linearly onto each reference x_i that lies
-// inside its range (reference points outside it are counted as n_outside and not used):
+// inside its range (reference points outside it are counted as n_outside and not used; so
+// are, as n_gap, those next to a run row whose y is not a number, where the curve has a gap
+// that is not interpolated across, and, as n_ref_nan, reference rows that are not numbers):
 //   e_i = y_run(x_i) - y_i
 //   rmse = sqrt(mean e_i^2), max_abs = max |e_i|,
 //   mean_rel = mean |e_i| / |y_i|, max_rel = max |e_i| / |y_i|   (over y_i != 0),
@@ -17,6 +19,8 @@ namespace sedisph::post {
 
 struct Metrics {
     std::size_t n = 0, n_outside = 0, n_rel = 0;
+    std::size_t n_gap = 0;     ///< reference points where the run curve has no number (nan rows)
+    std::size_t n_ref_nan = 0; ///< reference rows whose x or y is not a number
     double rmse = 0, max_abs = 0, mean_rel = 0, max_rel = 0;
     double run_peak_x = 0, run_peak_y = 0, ref_peak_x = 0, ref_peak_y = 0;
 };

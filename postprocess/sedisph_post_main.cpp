@@ -434,6 +434,18 @@ int main(int argc, char** argv) {
         // Default: the reference's column names if the run curve has them.
         const std::string cx = !xcol.empty() ? xcol : run_curve.column(rx) >= 0 ? rx : dx;
         const std::string cy = !ycol.empty() ? ycol : run_curve.column(ry) >= 0 ? ry : dy;
+        // A reference whose columns the run curve does not have is compared with the curve's
+        // first columns: say so, since those may be another quantity (another gauge).
+        std::vector<std::string> fallback;
+        if (!curve.empty() && xcol.empty() && cx != rx)
+            fallback.push_back(curve + " has no column \"" + rx +
+                               "\" (the reference's x): using \"" + cx +
+                               "\"; name it with --x-column");
+        if (!curve.empty() && ycol.empty() && cy != ry)
+            fallback.push_back(curve + " has no column \"" + ry +
+                               "\" (the reference's y): using \"" + cy +
+                               "\"; name it with --y-column");
+        say(fallback, {}, quiet);
         const Metrics m = compare_curves(run_curve.values(col(run_curve, cx, run_file)),
                                          run_curve.values(col(run_curve, cy, run_file)),
                                          ref.values(col(ref, rx, reference)),
@@ -447,6 +459,9 @@ int main(int argc, char** argv) {
         std::cout << "compare: run " << cy << "(" << cx << ") from " << run_file.string()
                   << "\n         reference " << ry << "(" << rx << ") from " << reference << "\n"
                   << "  points used     " << m.n << " (outside the run range: " << m.n_outside
+                  << (m.n_gap ? ", in gaps of the run curve: " + std::to_string(m.n_gap) : "")
+                  << (m.n_ref_nan ? ", not numbers in the reference: " + std::to_string(m.n_ref_nan)
+                                  : "")
                   << ")\n"
                   << "  rmse            " << fmt(m.rmse) << "\n"
                   << "  max_abs         " << fmt(m.max_abs) << "\n"
@@ -465,6 +480,7 @@ int main(int argc, char** argv) {
               << "\",\n  \"run_columns\": [\"" << cx << "\", \"" << cy
               << "\"],\n  \"reference_columns\": [\"" << rx << "\", \"" << ry << "\"],\n"
               << "  \"n\": " << m.n << ",\n  \"n_outside\": " << m.n_outside << ",\n"
+              << "  \"n_gap\": " << m.n_gap << ",\n  \"n_ref_nan\": " << m.n_ref_nan << ",\n"
               << "  \"rmse\": " << json_number(m.rmse) << ",\n"
               << "  \"max_abs\": " << json_number(m.max_abs) << ",\n"
               << "  \"mean_rel\": " << json_number(m.mean_rel) << ",\n"

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -393,6 +394,34 @@ TEST_CASE("post: compare matches a hand-computed RMSE", "[post]") {
     r = run_cli("compare --curve " + curve.string() + " --reference " + ref.string() +
                 " --tolerance 0.3");
     CHECK(r.code == 1);
+}
+
+TEST_CASE("post: compare does not interpolate across a gap of the run curve", "[post]") {
+    // run y = 2x with no number at x = 2 (a frame without the phase); reference at 1.5 and
+    // 2.5 (next to the gap), 0.5 (used), a nan row, and 5 (outside)
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const Metrics m = compare_curves({0, 1, 2, 3}, {0, 2, nan, 6}, {0.5, 1.5, 2.5, 3, nan, 5},
+                                     {1.5, 3, 5, 6, 1, 1});
+    CHECK(m.n == 2); // 0.5 and 3
+    CHECK(m.n_gap == 2);
+    CHECK(m.n_ref_nan == 1);
+    CHECK(m.n_outside == 1);
+    CHECK(m.max_abs == Approx(0.5));
+
+    // A byte-order mark (a spreadsheet's UTF-8 export) is not part of the first name, and a
+    // reference whose columns the curve lacks is compared with a warning.
+    const fs::path curve = scratch("gap_curve.csv"), ref = scratch("bom_ref.csv");
+    std::ofstream(curve) << "time_s,eta_a,eta_b\n0,0,5\n1,2,5\n2,4,5\n";
+    std::ofstream(ref) << "\xEF\xBB\xBFtime_s,eta_b\n0.5,5\n1.5,5\n";
+    CHECK(read_csv(ref).names[0] == "time_s");
+    auto r = run_cli("compare --curve " + curve.string() + " --reference " + ref.string() +
+                     " --tolerance 1e-9");
+    CHECK(r.code == 0); // eta_b against eta_b: exact
+    std::ofstream(ref) << "time_s,eta\n0.5,5\n1.5,5\n";
+    r = run_cli("compare --curve " + curve.string() + " --reference " + ref.string());
+    CHECK(r.code == 0);
+    CHECK_THAT(r.err,
+               Catch::Contains("has no column \"eta\" (the reference's y): using \"eta_a\""));
 }
 
 TEST_CASE("post: bad input exits with code 2 and names the file", "[post]") {
