@@ -159,15 +159,28 @@ def snapshot(args):
         a = pd.GetArray(name)
         return None if a is None else vtk_to_numpy(a)
 
-    vel, kind = arr("velocity"), arr("kind")
-    t = g.GetFieldData().GetArray("TimeValue")
+    vel, kind, phase = arr("velocity"), arr("kind"), arr("phase")
+    fd = g.GetFieldData()
+    t = fd.GetArray("TimeValue")
+    names = fd.GetAbstractArray("phase_names")
+    names = [names.GetValue(i) for i in range(names.GetNumberOfValues())] if names else []
     fluid = np.ones(len(xyz), bool) if kind is None else kind == 0
     fig, ax = plt.subplots(figsize=(9, 4))
     if kind is not None:
         ax.scatter(xyz[~fluid, 0], xyz[~fluid, 1], s=1, c="0.6", label="walls")
     speed = np.zeros(len(xyz)) if vel is None else np.hypot(vel[:, 0], vel[:, 1])
-    sc = ax.scatter(xyz[fluid, 0], xyz[fluid, 1], s=2, c=speed[fluid], cmap="viridis")
-    fig.colorbar(sc, ax=ax, label="|V| [m/s]", shrink=0.8)
+    # One colour map per phase (the first, the carrier, in viridis; the others in warm
+    # maps), on one speed scale, so a sediment is told from the water around it.
+    ph = np.zeros(len(xyz), int) if phase is None else phase.astype(int)
+    present = sorted(set(ph[fluid].tolist())) or [0]
+    vmax = float(speed[fluid].max()) if fluid.any() else 1.0
+    maps = ["viridis", "copper", "autumn", "spring"]
+    for n, k in enumerate(present):
+        m = fluid & (ph == k)
+        sc = ax.scatter(xyz[m, 0], xyz[m, 1], s=2, c=speed[m], cmap=maps[min(n, len(maps) - 1)],
+                        vmin=0, vmax=vmax or 1.0)
+        label = names[k] if k < len(names) and len(present) > 1 else ""
+        fig.colorbar(sc, ax=ax, label=f"|V| [m/s] {label}".strip(), shrink=0.8, pad=0.01)
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")

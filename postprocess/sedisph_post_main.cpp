@@ -678,7 +678,7 @@ int main(int argc, char** argv) {
         }
         exit_code = run_python(python, a);
     });
-    auto* fsnap = figure->add_subcommand("snapshot", "Particles coloured by velocity magnitude");
+    auto* fsnap = figure->add_subcommand("snapshot", "Particles coloured by velocity magnitude (one colour map per phase)");
     fsnap->add_option("RUN", run_dir, "Run folder")->required();
     fsnap->add_option("--time", fig_time, "Time [s] (nearest frame; default: last)")
         ->check(finite_number);
