@@ -114,11 +114,15 @@ Scaling martin_moyce(double a, double g) {
 }
 
 namespace {
-/// The bed under each x: the wall surface (where the wall colour c_wall rises through 0.5)
-/// first met going down from above the phase. Found on columns dx/2 apart (a column with no
-/// particle of the phase within the support 2h is dry whatever its bed, and is not searched),
-/// by steps of dx (every wall is thicker than a spacing) and bisection to dx/64, and linearly
-/// interpolated between columns. NaN where no wall lies below.
+/// The bed under each x: the wall surface, where the wall colour c_wall rises through 0.5
+/// (the line of dynamic walls; about a spacing above the line of repulsive ones, where their
+/// fluid hovers), first met going down from the phase's top; a column that never reaches 0.5
+/// (a wall of one layer, whose c_wall peaks at 0.5 or below) takes the level where it rises
+/// through 0.25. Found on columns dx/2 apart (a column with no particle of the phase within
+/// the support 2h is dry whatever its bed, and is not searched), from the highest particle of
+/// the phase within 2h (so a lid above the fluid is not taken for the bed), by steps of dx/2
+/// and bisection to dx/128, and linearly interpolated between columns. NaN where no wall lies
+/// below.
 class Bed {
   public:
     Bed(const Frame& f, const Sampler& s, const std::function<bool(std::size_t)>& keep, double x0,
@@ -139,27 +143,40 @@ class Bed {
                     std::max(top[static_cast<std::size_t>(c)], f.y[i]);
         }
         y_.assign(n, std::numeric_limits<double>::quiet_NaN());
-        const auto in_wall = [&](double x, double y) { return s.at(x, y).c_wall >= 0.5; };
+        const double step = f.dx / 2;
+        const auto surface = [&](double x, double y, double level) {
+            const auto in_wall = [&](double yy) { return s.at(x, yy).c_wall >= level; };
+            while (y > y_min - R && in_wall(y)) // a particle inside a wall's colour (a gate)
+                y -= step;
+            for (; y > y_min - R; y -= step) {
+                if (!in_wall(y - step))
+                    continue;
+                double out = y, in = y - step;
+                for (int k = 0; k < 6; ++k) {
+                    const double mid = 0.5 * (out + in);
+                    (in_wall(mid) ? in : out) = mid;
+                }
+                const double yc = 0.5 * (out + in);
+                // A bed has wall below it: the colour goes on rising into it (0.9 a spacing
+                // under a dynamic wall's line, 0.85 under a 45-degree slope's). Along a
+                // vertical face (a gate, an obstacle's side) it stays near 0.5: go on down.
+                if (s.at(x, yc - f.dx).c_wall >= level + 0.2)
+                    return yc;
+            }
+            return std::numeric_limits<double>::quiet_NaN();
+        };
         for (std::size_t c = 0; c < n; ++c) {
             if (top[c] == -HUGE_VAL)
                 continue;
             const double x = x0 + static_cast<double>(c) * d_;
-            double y = top[c] + R;
-            while (y > y_min - R && in_wall(x, y)) // started inside a wall above the phase
-                y -= f.dx;
-            for (; y > y_min - R; y -= f.dx) {
-                if (!in_wall(x, y - f.dx))
-                    continue;
-                double out = y, in = y - f.dx;
-                for (int k = 0; k < 6; ++k) {
-                    const double mid = 0.5 * (out + in);
-                    (in_wall(x, mid) ? in : out) = mid;
-                }
-                y_[c] = 0.5 * (out + in);
-                break;
-            }
+            y_[c] = surface(x, top[c], 0.5);
+            if (std::isnan(y_[c])) // a wall of one layer: its colour peaks at 0.5 or below
+                y_[c] = surface(x, top[c], 0.25);
+            any_ = any_ || !std::isnan(y_[c]);
         }
     }
+    /// Whether any column has a wall below it.
+    bool any() const { return any_; }
     double at(double x) const {
         const double u = (x - x0_) / d_;
         if (!(u >= 0) || u > static_cast<double>(y_.size() - 1))
@@ -174,6 +191,7 @@ class Bed {
   private:
     double x0_, d_;
     std::vector<double> y_;
+    bool any_ = false;
 };
 } // namespace
 
@@ -208,14 +226,23 @@ FrontResult front_of(const Frame& f, const FrontOptions& o) {
     // The bed: the walls' surface under the phase (so a slope or an obstacle's top is bed),
     // or a level, if given or if the frame has no walls (the lowest particle - dx/2).
     std::optional<Bed> wall_bed;
-    if (!o.bed_y && walls)
+    if (!o.bed_y && walls) {
         wall_bed.emplace(f, s, keep, b[0] - 2 * R, b[2] + 2 * R);
+        if (!wall_bed->any()) { // walls, but none under the phase: the level of old
+            wall_bed.reset();
+            r.level_bed = true;
+        }
+    }
     const double level = o.bed_y ? *o.bed_y : b[1] - f.dx / 2;
     const auto bed = [&](double x) { return wall_bed ? wall_bed->at(x) : level; };
 
     // A band of lines, not one: SPH particles may hover a particle gap or so above a wall
     // (boundary repulsion), so the thin tongue at the front can miss a single line.
-    const auto band = range(f.dx / 2, R, f.dx / 4);
+    // From the lowest particle row up: dx/2 above a level bed or dynamic walls' line; on
+    // the walls' surface from that surface itself, since repulsive walls' fluid hovers about
+    // level with it.
+    const auto band = range(wall_bed ? 0.0 : f.dx / 2, R, f.dx / 4);
+    const auto back_band = range(f.dx / 2, R, f.dx / 4);
     const auto xs = range(b[0] - R, b[2] + R, step);
     std::vector<double> fx(xs.size(), 0.0);
     for (std::size_t i = 0; i < xs.size(); ++i) {
@@ -233,7 +260,7 @@ FrontResult front_of(const Frame& f, const FrontOptions& o) {
     // level), above the band's lowest bed (on a level bed, the bed; the corner line, whose bed
     // the back wall's own colour lifts, is not the lowest).
     double y_back = nan_v;
-    for (double dxb : band) {
+    for (double dxb : back_band) {
         const double yb = bed(x_back + dxb);
         if (!std::isnan(yb) && !(yb >= y_back))
             y_back = yb;
@@ -245,7 +272,7 @@ FrontResult front_of(const Frame& f, const FrontOptions& o) {
     const auto ys = range(y_back + f.dx / 2, b[3] + R, step);
     std::vector<double> fy(ys.size(), 0.0);
     for (std::size_t i = 0; i < ys.size(); ++i)
-        for (double dxb : band)
+        for (double dxb : back_band)
             fy[i] = std::max(fy[i], s.at(x_back + dxb, ys[i]).fill_phase(k));
     r.height = first_wet_end(ys, fy, 0.5, gap) - y_back;
     return r;
@@ -273,13 +300,19 @@ Table front_table(const Run& run, const FrontOptions& o, bool progress) {
         for (const char* n : {"T", "Z", "H"})
             t.names.push_back(n);
     }
-    std::vector<double> empty; // times of the frames without particles of the phase
+    std::vector<double> empty;   // times of the frames without particles of the phase
+    std::vector<double> off_bed; // with particles of the phase, but none of it on the bed
+    std::vector<double> level;   // walls, but none under the phase: a level bed
     for (std::size_t k = 0; k < run.frames.size(); ++k) {
         progress_line(progress, k, run.frames.size(), run.frames[k].file);
         const Frame f = read_frame(run.frames[k].file);
         const FrontResult r = front_of(f, o);
         if (std::isnan(r.x_max))
             empty.push_back(r.time);
+        else if (std::isnan(r.x_front))
+            off_bed.push_back(r.time);
+        if (r.level_bed)
+            level.push_back(r.time);
         std::vector<double> row{r.time, r.x_front, r.height, r.x_max, r.y_bed};
         if (o.scaling.active()) {
             row.push_back(r.time / o.scaling.t_scale);
@@ -295,6 +328,16 @@ Table front_table(const Run& run, const FrontOptions& o, bool progress) {
         t.notes.push_back("front: run " + run.dir.string() + ": " +
                           frames_text(empty, run.frames.size()) + " no particles of phase " +
                           o.phase + ": their rows are nan");
+    if (!off_bed.empty())
+        t.notes.push_back("front: run " + run.dir.string() + ": " +
+                          frames_text(off_bed, run.frames.size()) + " particles of phase " +
+                          o.phase +
+                          " but no front on the bed (none of it is on a wall's "
+                          "surface): x_front_m is nan there");
+    if (!level.empty())
+        t.notes.push_back("front: run " + run.dir.string() + ": " +
+                          frames_text(level, run.frames.size()) + " no wall under phase " +
+                          o.phase + ": the bed is the level of its lowest particle - dx/2 there");
     return t;
 }
 

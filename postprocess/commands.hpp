@@ -1,10 +1,11 @@
 // The computations behind the sedisph-post subcommands, as functions of a run folder that
 // return CSV tables (so the tests can call them without the command line). Methods:
-//  front:     the bed under each x is the walls' surface (c_wall rising through 0.5) first
-//             met going down from above the phase, so a slope or an obstacle's top is bed
-//             (a level y_bed instead if --bed-y is given or the frame has no walls: the
-//             lowest particle - dx/2); F_bed(x) = max over the band bed(x) + [dx/2, 2h] (a band
-//             because particles may hover about a spacing above a wall) of
+//  front:     the bed under each x is the walls' surface (c_wall rising through 0.5, or 0.25
+//             for a wall of one layer) first met going down from the phase's highest particle
+//             within 2h, so a slope or an obstacle's top is bed (a level y_bed instead if
+//             --bed-y is given, the frame has no walls or none under the phase: the lowest
+//             particle - dx/2); F_bed(x) = max over the band bed(x) + [0, 2h] ([dx/2, 2h] on a
+//             level bed; a band because particles may hover about a spacing above a wall) of
 //             min(F_fluid, c_phase / c_fluid) (= F_phase with one phase; where sediment is
 //             mixed with water it must be the larger share); the front is where F_bed falls
 //             through 0.5 at the end of the wet run along x that holds the most of F_bed,
@@ -60,6 +61,7 @@ struct FrontOptions {
 
 struct FrontResult {
     double time = 0, x_front = 0, height = 0, x_max = 0, y_bed = 0;
+    bool level_bed = false; ///< the frame has walls, but none under the phase: a level bed
 };
 
 FrontResult front_of(const Frame& f, const FrontOptions& o);

@@ -169,16 +169,20 @@ def snapshot(args):
     if kind is not None:
         ax.scatter(xyz[~fluid, 0], xyz[~fluid, 1], s=1, c="0.6", label="walls")
     speed = np.zeros(len(xyz)) if vel is None else np.hypot(vel[:, 0], vel[:, 1])
-    # One colour map per phase (the first, the carrier, in viridis; the others in warm
-    # maps), on one speed scale, so a sediment is told from the water around it.
+    # One colour map per phase (the lightest, the carrier, in viridis; the others in warm
+    # maps, by density), on one speed scale, so a sediment is told from the water around it.
     ph = np.zeros(len(xyz), int) if phase is None else phase.astype(int)
-    present = sorted(set(ph[fluid].tolist())) or [0]
-    vmax = float(speed[fluid].max()) if fluid.any() else 1.0
+    rho0 = fd.GetArray("phase_rho0")
+    rho0 = [rho0.GetValue(i) for i in range(rho0.GetNumberOfTuples())] if rho0 else []
+    rank = {k: n for n, k in enumerate(sorted(range(len(rho0)), key=lambda k: rho0[k]))}
+    present = sorted(set(ph[fluid].tolist()), key=lambda k: rank.get(k, k)) or [0]
+    finite = speed[fluid][np.isfinite(speed[fluid])]
+    vmax = float(finite.max()) if finite.size and finite.max() > 0 else 1.0
     maps = ["viridis", "copper", "autumn", "spring"]
-    for n, k in enumerate(present):
+    for k in present:
         m = fluid & (ph == k)
-        sc = ax.scatter(xyz[m, 0], xyz[m, 1], s=2, c=speed[m], cmap=maps[min(n, len(maps) - 1)],
-                        vmin=0, vmax=vmax or 1.0)
+        sc = ax.scatter(xyz[m, 0], xyz[m, 1], s=2, c=speed[m],
+                        cmap=maps[min(rank.get(k, k), len(maps) - 1)], vmin=0, vmax=vmax)
         label = names[k] if k < len(names) and len(present) > 1 else ""
         fig.colorbar(sc, ax=ax, label=f"|V| [m/s] {label}".strip(), shrink=0.8, pad=0.01)
     ax.set_aspect("equal")

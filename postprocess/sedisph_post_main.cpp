@@ -256,7 +256,10 @@ int compare_case(const fs::path& run, const fs::path& case_dir, fs::path json_ou
             compare_curves(rc.values(static_cast<std::size_t>(cx)),
                            rc.values(static_cast<std::size_t>(cy)), ref.values(0), ref.values(1));
         if (r.n == 0)
-            throw PostError(ref_path.string() + ": no reference point inside the run's range");
+            throw PostError(ref_path.string() + ": no reference point inside the run's range" +
+                            (r.n_gap ? " (" + std::to_string(r.n_gap) +
+                                           " fall in gaps of the run curve, where it is nan)"
+                                     : ""));
         const double value = metric_value(r, error);
         const bool pass = std::isnan(tolerance) || value <= tolerance;
         all_pass = all_pass && pass;
@@ -265,9 +268,15 @@ int compare_case(const fs::path& run, const fs::path& case_dir, fs::path json_ou
                   << (std::isnan(tolerance) ? ""
                                             : (pass ? " <= " : " > ") + std::string("tolerance ") +
                                                   fmt(tolerance) + (pass ? " PASS" : " FAIL"))
-                  << " (" << r.n << " points)\n";
+                  << " (" << r.n << " points"
+                  << (r.n_gap ? ", " + std::to_string(r.n_gap) + " in gaps of the run curve" : "")
+                  << (r.n_ref_nan ? ", " + std::to_string(r.n_ref_nan) + " nan in the reference"
+                                  : "")
+                  << ")\n";
         j << (first ? "" : ",") << "\n    \"" << name << "\": {\"n\": " << r.n
-          << ", \"rmse\": " << json_number(r.rmse) << ", \"max_abs\": " << json_number(r.max_abs)
+          << ", \"n_outside\": " << r.n_outside << ", \"n_gap\": " << r.n_gap
+          << ", \"n_ref_nan\": " << r.n_ref_nan << ", \"rmse\": " << json_number(r.rmse)
+          << ", \"max_abs\": " << json_number(r.max_abs)
           << ", \"mean_rel\": " << json_number(r.mean_rel)
           << ", \"max_rel\": " << json_number(r.max_rel) << ", \"error\": \"" << error
           << "\", \"value\": " << json_number(value)
@@ -452,7 +461,10 @@ int main(int argc, char** argv) {
                                          ref.values(col(ref, ry, reference)));
         if (m.n == 0)
             throw PostError(reference + ": no reference point lies inside the run curve's " + cx +
-                            " range");
+                            " range" +
+                            (m.n_gap ? " (" + std::to_string(m.n_gap) +
+                                           " fall in gaps of the run curve, where it is nan)"
+                                     : ""));
         const double value = metric_value(m, metric);
         const bool checked = !std::isnan(tolerance);
         const bool pass = !checked || value <= tolerance;
@@ -678,7 +690,8 @@ int main(int argc, char** argv) {
         }
         exit_code = run_python(python, a);
     });
-    auto* fsnap = figure->add_subcommand("snapshot", "Particles coloured by velocity magnitude (one colour map per phase)");
+    auto* fsnap = figure->add_subcommand(
+        "snapshot", "Particles coloured by velocity magnitude (one colour map per phase)");
     fsnap->add_option("RUN", run_dir, "Run folder")->required();
     fsnap->add_option("--time", fig_time, "Time [s] (nearest frame; default: last)")
         ->check(finite_number);
