@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -157,6 +158,10 @@ class Section {
     }
     [[noreturn]] void fail(std::string_view k, const std::string& msg) const {
         throw SceneError(where(k), key_path(k), msg);
+    }
+    /// A warning about key k, in the form of an error's message.
+    std::string warning(std::string_view k, const std::string& msg) const {
+        return located(where(k), key_path(k), msg);
     }
     /// A required key k is absent. A key of this table not read so far that is one edit
     /// from k (two for names of four or more letters) may be k mistyped: the error says
@@ -624,6 +629,9 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
         if (s.gravity.x != 0 && !s.periodic_x)
             p.fail("gravity", "must be along y (the hydrostatic start and density diffusion "
                               "assume it), unless domain.periodic_x = true");
+        if (s.gravity.y > 0)
+            out.warnings.push_back(p.warning(
+                "gravity", "points up (+y): the fluid will fall upward; down is [0.0, -9.81]"));
         s.continuity = p.choice("continuity", continuity_names, ContinuityForm::density);
         if (p.has("continuity"))
             out.locations["physics.continuity"] = p.where("continuity");
@@ -691,6 +699,12 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
             if (q.name == p.name)
                 ph.fail("name", "phase \"" + p.name + "\" is defined twice");
         p.rho0 = ph.positive("rho0");
+        if (p.rho0 < 100)
+            out.warnings.push_back(ph.warning(
+                "rho0", "is " + Section::fmt(p.rho0) +
+                            " kg/m^3: densities are in kg/m^3 (water 1000, saturated soil "
+                            "~2000); for a liquid or a soil " +
+                            Section::fmt(p.rho0) + " looks like g/cm^3 (for a gas, ignore this)"));
         const bool has_c0 = ph.has("c0"), has_speed = ph.has("max_speed");
         if (has_c0 == has_speed)
             ph.fail(has_c0 ? "max_speed" : "c0",
@@ -741,8 +755,21 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
             p.n = ph.in_range("n", real(0.05), real(3.0), real(1.0));
             p.m = ph.positive("m", 100.0);
             p.friction_angle = ph.in_range("friction_angle", 0.0, 89.0, 0.0);
-            if (ph.has("bed_friction_angle"))
+            // An angle below 1.6 degrees is most likely radians (1.6 rad = 92 degrees).
+            const auto radians_slip = [&](const char* key, real deg) {
+                if (deg > 0 && deg < real(1.6))
+                    out.warnings.push_back(ph.warning(
+                        key, "is " + Section::fmt(deg) +
+                                 " degrees: angles are in degrees; in radians it would be " +
+                                 Section::fmt(
+                                     std::round(deg * (180 / std::numbers::pi_v<real>)*10) / 10) +
+                                 " degrees"));
+            };
+            radians_slip("friction_angle", p.friction_angle);
+            if (ph.has("bed_friction_angle")) {
                 p.bed_friction_angle = ph.in_range("bed_friction_angle", 0.0, 89.0, 0.0);
+                radians_slip("bed_friction_angle", p.bed_friction_angle);
+            }
             ph.node("bed_friction_angle"); // optional, listed among the valid keys
             p.cohesion = ph.number("cohesion", 0.0);
             if (p.cohesion < 0)

@@ -139,6 +139,25 @@ TEST_CASE("resolved scenes read back to the same scene", "[scene]") {
     }
 }
 
+TEST_CASE("unit slips are warned about: g/cm^3, radians, gravity up", "[scene]") {
+    // The granular collapse (its beads a hbp phase, phi = 22 deg): each slip gives one
+    // warning naming the --set argument and the key; the scene still reads.
+    const std::string path =
+        (fs::path(SEDISPH_SOURCE_DIR) / "cases/granular_collapse_lajeunesse/scene.toml").string();
+    REQUIRE(io::read_scene(path).warnings.empty());
+    const auto one = [&](const std::string& set, const std::string& expect) {
+        const auto w = io::read_scene(path, {set}).warnings;
+        REQUIRE(w.size() == 1);
+        INFO(w[0]);
+        CHECK(w[0].rfind("--set " + set + ":1:1: ", 0) == 0);
+        CHECK(w[0].find(expect) != std::string::npos);
+    };
+    one("phase[0].rho0=2.5", "phase[0].rho0: is 2.5 kg/m^3");
+    one("phase[0].friction_angle=0.384", "in radians it would be 22 degrees");
+    one("physics.gravity=[0.0, 9.81]", "physics.gravity: points up");
+    CHECK(io::read_scene(path, {"phase[0].friction_angle=1.6"}).warnings.empty());
+}
+
 TEST_CASE("a wall sliding along itself on continuity walls is warned about, not refused",
           "[scene]") {
     // The granular collapse's gate (wall[1], lifted along itself) on mDBC walls, as the case
