@@ -108,6 +108,11 @@ add_test(NAME "cli: a real dam break through every sedisph-post subcommand"
                  $<TARGET_FILE:sedisph-post> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_post
                  "${_pvsite}")
 
+# A slide down a slope: the front follows the slope, not a level line.
+add_test(NAME "cli: sedisph-post front measures a slide along its slope"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/post_slope.sh $<TARGET_FILE:sedisph>
+                 $<TARGET_FILE:sedisph-post> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_slope)
+
 # Resume of a periodic Bingham channel and a granular collapse (rheology, overburden yield,
 # moving gate), stopped by SIGINT or extended with --end, byte-identical to one run.
 add_test(NAME "cli: resumed periodic and rheology runs write the same frames as an uninterrupted one"
