@@ -285,8 +285,8 @@ int run_loop(Simulation& sim, const fs::path& dir, bool quiet, int threads, RunS
 
     std::string status = "completed";
     int code = exit_ok;
-    const std::size_t removed_at_start = sim.removed();
-    bool warned_removed = false;
+    const std::size_t removed_at_start = sim.removed(), fluid_at_start = sim.fluid_count();
+    bool warned_fluid_removed = false, told_wall_removed = false;
     std::string fault_message;
     try {
         if (fresh) {
@@ -338,14 +338,25 @@ int run_loop(Simulation& sim, const fs::path& dir, bool quiet, int threads, RunS
                 sim.time() >= static_cast<double>(s.next_checkpoint) * s.checkpoint_every - eps_t;
             if (at_frame || at_log || at_checkpoint) {
                 // Removal is not a fault, but a flow that leaves the domain usually means the
-                // domain is too small: said once, when it first happens (and at the end).
-                if (!warned_removed && sim.removed() > removed_at_start) {
-                    warned_removed = true;
-                    std::cerr << "warning: by t = " << num(sim.time()) << " s "
-                              << sim.removed() - removed_at_start
-                              << " particle(s) left the domain and were removed (log.csv "
-                                 "`removed`); enlarge [domain] if the flow should stay in it"
+                // domain is too small: said once, when it first happens (and at the end). A
+                // moving wall (a lifted gate) that leaves it is out of the flow: a note.
+                const std::size_t fluid_lost = fluid_at_start - sim.fluid_count();
+                const std::size_t wall_lost = sim.removed() - removed_at_start - fluid_lost;
+                if (!warned_fluid_removed && fluid_lost > 0) {
+                    warned_fluid_removed = true;
+                    std::cerr << "warning: by t = " << num(sim.time()) << " s " << fluid_lost
+                              << " fluid particle(s) left the domain and were removed (log.csv "
+                                 "`removed`, with fluid_particles); enlarge [domain] if the flow "
+                                 "should stay in it"
                               << std::endl;
+                }
+                if (!told_wall_removed && wall_lost > 0) {
+                    told_wall_removed = true;
+                    if (!quiet)
+                        std::cerr << "note: by t = " << num(sim.time()) << " s " << wall_lost
+                                  << " particle(s) of a moving wall left the domain and were "
+                                     "removed (log.csv `removed`)"
+                                  << std::endl;
                 }
                 auto f = sim.check_state();
                 const bool invalid = f.has_value();
@@ -501,7 +512,9 @@ int run_loop(Simulation& sim, const fs::path& dir, bool quiet, int threads, RunS
         std::cout << "sedisph: " << status << ": " << sim.steps() << " steps, " << s.frames.size()
                   << " frames, "
                   << (sim.removed() > 0
-                          ? std::to_string(sim.removed()) + " particle(s) left the domain, "
+                          ? std::to_string(sim.removed()) + " particle(s) left the domain (" +
+                                std::to_string(sim.built().fluid_count - sim.fluid_count()) +
+                                " fluid), "
                           : std::string())
                   << hms(wall_s) << " wall, " << num(std::round(psps)) << " particle-steps/s on "
                   << threads << " thread(s) -> " << dir.string() << "/run.pvd" << std::endl;

@@ -675,7 +675,8 @@ int run_sweep(const SweepOptions& o) {
            << metrics[0].reference.filename().string() << ").";
     md << " Pair evaluations: particles x steps x 2 force evaluations x mean neighbours, the "
           "deterministic work (wall times on a shared machine are noisy). Removed: particles that "
-          "left the domain (a run that loses many is not comparable). P: on the Pareto front "
+          "left the domain (fluid, or a moving wall's: a run that loses fluid is not comparable). "
+          "P: on the Pareto front "
           "of wall time (no other run is both faster and more accurate).\n\n|";
     for (const auto& a : axes)
         md << " " << md_cell(a.key) << " |";

@@ -33,6 +33,17 @@ grep -Eq '"removed_particles": [1-9]' "$work/escape/summary.json"
 grep -q '"status": "completed"' "$work/escape/summary.json"
 frames_valid "$work/escape" 7
 
+# ... but a lifted gate that leaves the domain is a moving wall out of the flow: a note,
+# not the warning about the flow (the granular collapse's gate at 4 m/s clears the 0.2 m
+# domain top by 0.06 s).
+"$bin" run "$src/cases/granular_collapse_lajeunesse/scene.toml" -o "$work/gate" \
+    --set discretisation.dx=0.00265 --set time.end=0.1 --set time.output_interval=0.05 \
+    --set "motion[0].velocity=[0.0, 4.0]" > "$work/gate.txt" 2> "$work/gate_err.txt"
+grep -q "particle(s) of a moving wall left the domain and were removed" "$work/gate_err.txt" ||
+    { cat "$work/gate_err.txt"; exit 1; }
+grep -q "fluid particle(s) left" "$work/gate_err.txt" && { cat "$work/gate_err.txt"; exit 1; }
+grep -q "left the domain (0 fluid)" "$work/gate.txt" || { cat "$work/gate.txt"; exit 1; }
+
 # 2. No walls: every particle falls out; the run goes on to the end with none left.
 "$bin" run "$src/tests/scenes/free_fall.toml" -o "$work/fall" -q
 grep -q '"removed_particles": 200' "$work/fall/summary.json"
