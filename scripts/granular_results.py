@@ -136,6 +136,24 @@ for run in sorted(glob.glob(f"{out}/*/")):
           f"{(L - l0) / l0 / a:.2f} | {H / h0:.2f} | {(L99 - l0) / l0 / a:.2f} | {stop:.2f} | "
           f"{rate_sensitivity(run, ph):.2g} | {s['steps']} | {s['wall_seconds']:.0f} |")
 
+# The l0/80 runs take two hours each (--finest); where their folders are not here, their
+# rows as measured on 2026-12-18 (with the earlier front measure, whose
+# bed was the lowest bead - dx/2), marked, so the table keeps the third spacing.
+ARCHIVED = {
+    "finest_mu0_1.5": "| finest_mu0_1.5* | 0.662 | mohr_coulomb | 1.5 | 50 | 1000 | 22 | morris | "
+                      "harmonic | 1 | 0.1160 | 1.98 | 1.00 | 1.64 | 0.36 | 0.014 | 1295056 | 7141 |",
+    "finest_mu_i": "| finest_mu_i* | 0.662 | mu_i | 0.15 | 50 | 1000 | 22 | morris | harmonic | 1 | "
+                   "0.1047 | 1.62 | 1.01 | 1.42 | 0.33 | 0.083 | 1295501 | 6208 |",
+}
+archived = [name for name in ARCHIVED if not os.path.exists(f"{out}/{name}/summary.json")]
+for name in archived:
+    print(ARCHIVED[name])
+if archived:
+    print("\n\\* Not re-run here: measured on 2026-12-18 (`scripts/granular_study.sh --finest`) "
+          "with the earlier front measure, whose bed was a level through the lowest bead minus "
+          "dx/2; on the other runs the current measure (the bed at the walls' surface) moved L by "
+          "at most 0.01a and H by -0.02 to -0.03 h0.")
+
 # Static core: initial positions coloured by the largest speed each particle reached.
 best = "fine" if os.path.exists(f"{out}/fine/summary.json") else "coarse"
 vmax, x0, last = None, None, None
