@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <condition_variable>
+#include <cstdlib>
 #include <cstring>
 #include <deque>
 #include <exception>
@@ -171,8 +172,52 @@ void CommitQueue::wait() {
     impl_->throw_failure(lock);
 }
 
-void write_atomically(const fs::path& target, const std::function<void(const fs::path&)>& write,
+namespace {
+/// Produce the file with write() under a private temporary name and copy its bytes into
+/// target, which is a device, a pipe or a socket (/dev/null, /dev/stdout): such a target is
+/// written into, never renamed over (that would replace the device with a file).
+void write_into_device(const fs::path& target, const std::function<void(const fs::path&)>& write) {
+    std::string name = (fs::temp_directory_path() / "sedisph_XXXXXX").string();
+    const int fd = ::mkstemp(name.data());
+    if (fd < 0)
+        throw WriteError("cannot create a temporary file for " + target.string() + ": " +
+                         std::strerror(errno));
+    ::close(fd);
+    const fs::path tmp = name;
+    try {
+        write(tmp);
+        std::ifstream in(tmp, std::ios::binary);
+        std::ofstream out(target, std::ios::binary);
+        if (!out)
+            throw WriteError("cannot open " + target.string() + ": " + std::strerror(errno));
+        out << in.rdbuf();
+        out.flush();
+        if (!out)
+            throw WriteError("cannot write " + target.string() + ": " + std::strerror(errno));
+    } catch (...) {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        throw;
+    }
+    std::error_code ec;
+    fs::remove(tmp, ec);
+}
+} // namespace
+
+void write_atomically(const fs::path& target_in, const std::function<void(const fs::path&)>& write,
                       CommitQueue* queue) {
+    std::error_code sec;
+    const fs::file_status st = fs::status(target_in, sec); // follows symbolic links
+    if (!sec && fs::exists(st) && !fs::is_regular_file(st) && !fs::is_directory(st)) {
+        write_into_device(target_in, write);
+        return;
+    }
+    // A symbolic link to a file: replace the file it names, and keep the link.
+    fs::path target = target_in;
+    if (fs::is_symlink(fs::symlink_status(target_in, sec)) && fs::exists(st))
+        target = fs::canonical(target_in, sec);
+    if (sec)
+        target = target_in;
     fs::path tmp = target;
     tmp += ".tmp";
     if (queue)

@@ -56,6 +56,9 @@ class CommitQueue {
 
 /// Call write(tmp_path) to produce the file, then move it into place. On any failure
 /// the temporary is removed, the target is left as it was, and WriteError is thrown.
+/// A target that is a device, a pipe or a socket (-o /dev/null, -o /dev/stdout) is
+/// written into, not replaced; a symbolic link to a file keeps the link and replaces the
+/// file.
 /// With a queue the flush and rename happen on its thread (a failure there is thrown by
 /// a later call of the queue).
 void write_atomically(const std::filesystem::path& target,

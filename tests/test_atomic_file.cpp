@@ -7,11 +7,13 @@
 #include <catch2/catch.hpp>
 
 #include <csignal>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 using namespace sedisph;
@@ -106,6 +108,34 @@ TEST_CASE("write_atomically without a queue: a failing writer leaves the target 
     CHECK(read(d / "t") == "first");
     CHECK_FALSE(has_tmp(d));
     fs::remove_all(d);
+}
+
+TEST_CASE("write_atomically into a pipe or through a symbolic link replaces neither") {
+    // `sedisph-post ... -o /dev/null` (or /dev/stdout) renamed a file over the device. A
+    // pipe stands in for the device here (a regression could then only spoil the test's
+    // own folder); a link to a file keeps the link and gets the file replaced.
+    const fs::path d = fresh_dir("device");
+    const fs::path pipe = d / "pipe";
+    REQUIRE(::mkfifo(pipe.c_str(), 0600) == 0);
+    // The read end open first (non-blocking), so the writer's open does not wait and a
+    // regression fails the test instead of hanging it.
+    const int rd = ::open(pipe.c_str(), O_RDONLY | O_NONBLOCK);
+    REQUIRE(rd >= 0);
+    io::write_text_atomically(pipe, "a,b\n1,2\n");
+    char buf[64] = {};
+    const ssize_t n = ::read(rd, buf, sizeof buf);
+    ::close(rd);
+    CHECK(std::string(buf, n > 0 ? static_cast<std::size_t>(n) : 0) == "a,b\n1,2\n");
+    CHECK(fs::is_fifo(fs::symlink_status(pipe)));
+    CHECK_FALSE(has_tmp(d));
+
+    const fs::path file = d / "real.csv", link = d / "link.csv";
+    std::ofstream(file) << "old\n";
+    fs::create_symlink("real.csv", link);
+    io::write_text_atomically(link, "new\n");
+    CHECK(fs::is_symlink(fs::symlink_status(link)));
+    CHECK(read(file) == "new\n");
+    CHECK_FALSE(has_tmp(d));
 }
 
 TEST_CASE("commit queue: appends land after the commit before them, in order, whole") {
