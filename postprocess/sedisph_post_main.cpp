@@ -260,6 +260,10 @@ int compare_case(const fs::path& run, const fs::path& case_dir, fs::path json_ou
                             (r.n_gap ? " (" + std::to_string(r.n_gap) +
                                            " fall in gaps of the run curve, where it is nan)"
                                      : ""));
+        if (const std::size_t all = r.n + r.n_outside + r.n_gap; 2 * r.n < all)
+            std::cerr << "sedisph-post: warning: " << ref_path.string() << ": only " << r.n
+                      << " of its " << all << " points lie inside the run's range; metric " << name
+                      << " covers that part only\n";
         const double value = metric_value(r, error);
         const bool pass = std::isnan(tolerance) || value <= tolerance;
         all_pass = all_pass && pass;
@@ -465,6 +469,15 @@ int main(int argc, char** argv) {
                             (m.n_gap ? " (" + std::to_string(m.n_gap) +
                                            " fall in gaps of the run curve, where it is nan)"
                                      : ""));
+        // A run that ends before the reference does is measured on the part it covers: say
+        // so when that is less than half of the reference (a score on a few points of a
+        // quiet start can look perfect while the event itself was never reached).
+        if (const std::size_t all = m.n + m.n_outside + m.n_gap; 2 * m.n < all)
+            say({reference + ": only " + std::to_string(m.n) + " of its " + std::to_string(all) +
+                 " points lie inside the run curve's " + cx +
+                 " range (the rest are outside it or in its gaps); the metrics cover that part "
+                 "only"},
+                {}, quiet);
         const double value = metric_value(m, metric);
         const bool checked = !std::isnan(tolerance);
         const bool pass = !checked || value <= tolerance;

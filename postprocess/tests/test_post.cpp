@@ -422,6 +422,12 @@ TEST_CASE("post: compare does not interpolate across a gap of the run curve", "[
     CHECK(r.code == 0);
     CHECK_THAT(r.err,
                Catch::Contains("has no column \"eta\" (the reference's y): using \"eta_a\""));
+    // A run that ends before most of the reference: the metric covers a part, and says so.
+    std::ofstream(ref) << "time_s,eta_b\n0.5,5\n3,5\n4,5\n";
+    r = run_cli("compare --curve " + curve.string() + " --reference " + ref.string());
+    CHECK(r.code == 0);
+    CHECK_THAT(r.err,
+               Catch::Contains("only 1 of its 3 points lie inside the run curve's time_s range"));
 }
 
 TEST_CASE("post: bad input exits with code 2 and names the file", "[post]") {
