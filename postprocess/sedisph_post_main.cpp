@@ -351,7 +351,9 @@ int main(int argc, char** argv) {
             c->add_option("--max-gap", fo.max_gap_dx, "Bridge dry gaps up to this many dx")
                 ->capture_default_str()
                 ->check(non_negative_number),
-            c->add_option("--bed-y", bed_y, "Bed level [m] (default: lowest particle - dx/2)")
+            c->add_option("--bed-y", bed_y,
+                          "A level bed [m] (default: the walls' surface under the phase; "
+                          "docs/postprocess.md)")
                 ->check(finite_number),
             c->add_option("--back-x", back_x, "Back wall x [m] (default: leftmost particle - dx/2)")
                 ->check(finite_number)};
