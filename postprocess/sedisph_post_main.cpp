@@ -112,6 +112,25 @@ void say(const std::vector<std::string>& warnings, const std::vector<std::string
             std::cerr << "sedisph-post: note: " << n << "\n";
 }
 
+/// The reference points a comparison used: none is an error; fewer than half, a warning that
+/// the metrics cover only that part (a run that ends before the reference does is measured on
+/// the part it covers, and a score on a quiet start can look perfect while the event itself
+/// was never reached). range: the run curve's x column.
+void check_coverage(const Metrics& m, const std::string& reference, const std::string& range,
+                    bool quiet) {
+    if (m.n == 0)
+        throw PostError(reference + ": no reference point lies inside the run curve's " + range +
+                        " range" +
+                        (m.n_gap ? " (" + std::to_string(m.n_gap) +
+                                       " fall in gaps of the run curve, where it is nan)"
+                                 : ""));
+    if (const std::size_t all = m.n + m.n_outside + m.n_gap; 2 * m.n < all)
+        say({reference + ": only " + std::to_string(m.n) + " of its " + std::to_string(all) +
+             " points lie inside the run curve's " + range +
+             " range (the rest are outside it or in its gaps); the metrics cover that part only"},
+            {}, quiet);
+}
+
 /// Write the table (write_table) and say its warnings and notes.
 void write_and_say(const fs::path& file, const Table& t, bool quiet) {
     write_table(file, t);
@@ -255,15 +274,7 @@ int compare_case(const fs::path& run, const fs::path& case_dir, fs::path json_ou
         const Metrics r =
             compare_curves(rc.values(static_cast<std::size_t>(cx)),
                            rc.values(static_cast<std::size_t>(cy)), ref.values(0), ref.values(1));
-        if (r.n == 0)
-            throw PostError(ref_path.string() + ": no reference point inside the run's range" +
-                            (r.n_gap ? " (" + std::to_string(r.n_gap) +
-                                           " fall in gaps of the run curve, where it is nan)"
-                                     : ""));
-        if (const std::size_t all = r.n + r.n_outside + r.n_gap; 2 * r.n < all)
-            std::cerr << "sedisph-post: warning: " << ref_path.string() << ": only " << r.n
-                      << " of its " << all << " points lie inside the run's range; metric " << name
-                      << " covers that part only\n";
+        check_coverage(r, ref_path.string(), m.x_column, false);
         const double value = metric_value(r, error);
         const bool pass = std::isnan(tolerance) || value <= tolerance;
         all_pass = all_pass && pass;
@@ -465,21 +476,7 @@ int main(int argc, char** argv) {
                                          run_curve.values(col(run_curve, cy, run_file)),
                                          ref.values(col(ref, rx, reference)),
                                          ref.values(col(ref, ry, reference)));
-        if (m.n == 0)
-            throw PostError(reference + ": no reference point lies inside the run curve's " + cx +
-                            " range" +
-                            (m.n_gap ? " (" + std::to_string(m.n_gap) +
-                                           " fall in gaps of the run curve, where it is nan)"
-                                     : ""));
-        // A run that ends before the reference does is measured on the part it covers: say
-        // so when that is less than half of the reference (a score on a few points of a
-        // quiet start can look perfect while the event itself was never reached).
-        if (const std::size_t all = m.n + m.n_outside + m.n_gap; 2 * m.n < all)
-            say({reference + ": only " + std::to_string(m.n) + " of its " + std::to_string(all) +
-                 " points lie inside the run curve's " + cx +
-                 " range (the rest are outside it or in its gaps); the metrics cover that part "
-                 "only"},
-                {}, quiet);
+        check_coverage(m, reference, cx, quiet);
         const double value = metric_value(m, metric);
         const bool checked = !std::isnan(tolerance);
         const bool pass = !checked || value <= tolerance;
