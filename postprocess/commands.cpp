@@ -746,6 +746,13 @@ std::vector<std::string> write_field(const Run& run, const FieldOptions& o, cons
     img->SetDimensions(g.nx, g.ny, 1);
     img->SetOrigin(g.x0, g.y0, 0);
     img->SetSpacing(g.d, g.d, 1);
+    // The frame's time, as the solver's frames carry it, so that ParaView puts a field (or a
+    // series of them, opened together) on the run's time axis.
+    vtkNew<vtkDoubleArray> time_value;
+    time_value->SetName("TimeValue");
+    time_value->SetNumberOfValues(1);
+    time_value->SetValue(0, f.time);
+    img->GetFieldData()->AddArray(time_value);
     const auto n = static_cast<vtkIdType>(g.size());
     auto scalar = [&](const std::string& name) {
         vtkNew<vtkDoubleArray> a;
@@ -950,14 +957,20 @@ for k, (name, src) in enumerate(parts):
 
 scene = GetAnimationScene()
 scene.UpdateAnimationUsingDataTimeSteps()
-if '--time' in args:
-    scene.AnimationTime = float(args[args.index('--time') + 1])
-else:
-    times = run.TimestepValues
-    try:
-        scene.AnimationTime = times[-1]
-    except (TypeError, IndexError):
-        pass
+try:
+    times = [float(t) for t in run.TimestepValues]
+except TypeError:  # one frame: a number, or nothing
+    times = [] if run.TimestepValues is None else [float(run.TimestepValues)]
+if times:
+    # --time takes the frame nearest to it (the first of two equally near ones), as
+    # sedisph-post's --time does; ParaView's own time would not pick the nearest frame.
+    shown = times[-1]
+    if '--time' in args:
+        want = float(args[args.index('--time') + 1])
+        shown = min(times, key=lambda t: abs(t - want))
+        if abs(shown - want) > 1e-12:
+            print('--time', want, 'shows the nearest frame, t =', shown)
+    scene.AnimationTime = shown
 # The colour range of the displayed time, not of the first frame (all at rest).
 if has_velocity:
     for d in fluid_displays:

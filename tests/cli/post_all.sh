@@ -60,5 +60,8 @@ P paraview "$run"
 if [[ -n $pvsite && -x ${pvsite%/lib/python3/dist-packages}/bin/pvpython ]]; then
     "${pvsite%/lib/python3/dist-packages}/bin/pvpython" "$src/tests/cli/pv_run.py" "$pvsite" \
         "$run/view.py" --check
+    # The field grid carries its frame's time (the 0.06 s frame), which ParaView reads.
+    "${pvsite%/lib/python3/dist-packages}/bin/pvpython" "$src/tests/cli/pv_field_check.py" \
+        "$pvsite" "$work/field.vti" 0.06
 fi
 echo "every sedisph-post subcommand ran on a real dam break"
