@@ -446,7 +446,14 @@ int main(int argc, char** argv) {
             run_curve = read_csv(curve);
             run_file = curve;
             dx = run_curve.names[0];
+            // The second column, passing over kernel sums: a probe CSV's first value column is
+            // p0_kernel_sum (how wet the probe is), not a quantity to compare.
             dy = run_curve.names.size() > 1 ? run_curve.names[1] : run_curve.names[0];
+            for (std::size_t c = 1; c < run_curve.names.size(); ++c)
+                if (!run_curve.names[c].ends_with("kernel_sum")) {
+                    dy = run_curve.names[c];
+                    break;
+                }
         } else {
             if (run_dir.empty())
                 throw PostError("compare --quantity needs the RUN folder");

@@ -422,6 +422,15 @@ TEST_CASE("post: compare does not interpolate across a gap of the run curve", "[
     CHECK(r.code == 0);
     CHECK_THAT(r.err,
                Catch::Contains("has no column \"eta\" (the reference's y): using \"eta_a\""));
+    // A probe CSV compared with a reference of another name: its pressure, not the kernel sum
+    // that comes first.
+    const fs::path probe = scratch("probe_curve.csv");
+    std::ofstream(probe) << "time_s,p0_kernel_sum,p0_pressure\n0,1,100\n1,1,100\n";
+    std::ofstream(ref) << "t,p\n0.5,100\n";
+    r = run_cli("compare --curve " + probe.string() + " --reference " + ref.string() +
+                " --tolerance 1e-9");
+    CHECK(r.code == 0);
+    CHECK_THAT(r.err, Catch::Contains("using \"p0_pressure\""));
     // A run that ends before most of the reference: the metric covers a part, and says so.
     std::ofstream(ref) << "time_s,eta_b\n0.5,5\n3,5\n4,5\n";
     r = run_cli("compare --curve " + curve.string() + " --reference " + ref.string());
