@@ -133,9 +133,14 @@ struct RatesLoop {
                     out.eta[i] = rh.hbp.eta(gd, tau_y);
                     // At the wall line, dx/2 below a first row: the yield stress of the
                     // overburden there, which includes the particle's own lower half, with
-                    // the bed friction angle.
-                    out.eta_wall[i] =
-                        rh.hbp.eta(gd, rh.yield_wall.tau_y(p_yield + rh.half_cell_weight, gd));
+                    // the bed friction angle. Known limitation: acting through the Morris
+                    // wall term at the gradient pass's |gd|, it holds a layer that slips on
+                    // the wall by 2.7 tau_y,wall (a one-row sheet by 1.7), docs/stability.md.
+                    real p_wall = p_yield + rh.half_cell_weight;
+                    if constexpr (Multi) // wet or dry below the particle (compute_overburden)
+                        if (rh.yield_pressure == YieldPressure::overburden)
+                            p_wall = out.overburden_wall[i];
+                    out.eta_wall[i] = rh.hbp.eta(gd, rh.yield_wall.tau_y(p_wall, gd));
                     if (!out.rxx.empty()) { // rheology_form = "stress"
                         const real dv = dudx + dvdy;
                         const real f = out.eta[i] / (s.rho[i] * s.rho[i]);

@@ -74,7 +74,8 @@ Simulation::Simulation(SceneSpec scene)
         rh.yield_pressure = ph.yield_pressure;
         // The overburden's weight per unit volume: rho0, less the carrier fluid's density for
         // a submerged phase of a two-phase scene (buoyancy: the grains' effective stress at
-        // rest, Terzaghi). Used by the overburden and, for half a particle, at a wall line.
+        // rest, Terzaghi). Used by a single-phase overburden and, for half a particle, at a
+        // wall line (two-phase overburden: compute_overburden, wet or dry per column).
         const bool submerged =
             scene_.multiphase() &&
             buoyant_weight_.size() != static_cast<std::size_t>(scene_.carrier_phase());
@@ -373,13 +374,42 @@ void Simulation::compute_overburden(const StateView& s) {
     if (!overburden_)
         return;
     rates_.overburden.resize(n);
+    if (!scene_.multiphase()) {
+        parallel_for_each(n, [&](std::size_t i) {
+            rates_.overburden[i] =
+                P_.kind[i] == Kind::fluid
+                    ? buoyant_weight_[P_.phase[i]] * g *
+                          std::max<real>(0, column_top_[P_.phase[i] * ncol + column(i)] +
+                                                real(0.5) * dx - s.y[i])
+                    : 0;
+        });
+        return;
+    }
+    // Two phases: the grains' effective stress (Terzaghi) where the water stands in the
+    // column, the dry overburden where it does not. With T the phase's surface and S the
+    // carrier's (its top + dx/2, -inf where the column holds none):
+    //   sigma'(y) = g [rho_s (T - y) + rho_f max(0, S - T) - rho_f max(0, S - y)]
+    // = (rho_s - rho_f) g (T - y) under water (S >= T), rho_s g (T - y) above it (no water
+    // in the column), and the soil's weight less the pore pressure below a water table
+    // inside it. overburden_wall is the same dx/2 lower, at a wall line under a first row.
+    const auto carrier = static_cast<std::size_t>(scene_.carrier_phase());
+    const real rho_f = scene_.phases[carrier].rho0;
+    rates_.overburden_wall.resize(n);
+    auto sigma = [&](std::size_t i, real y) {
+        const std::size_t ph = P_.phase[i], col = column(i);
+        const real T = column_top_[ph * ncol + col] + real(0.5) * dx;
+        if (ph == carrier) // not used: the carrier is Newtonian or takes its own rho0 g depth
+            return buoyant_weight_[ph] * g * std::max<real>(0, T - y);
+        const real S = column_top_[carrier * ncol + col] + real(0.5) * dx;
+        const real rho_s = scene_.phases[ph].rho0;
+        const real v = rho_s * (T - y) + rho_f * std::max<real>(0, S - T) -
+                       rho_f * std::max<real>(0, S - y);
+        return g * std::max<real>(0, v);
+    };
     parallel_for_each(n, [&](std::size_t i) {
-        rates_.overburden[i] =
-            P_.kind[i] == Kind::fluid
-                ? buoyant_weight_[P_.phase[i]] * g *
-                      std::max<real>(0, column_top_[P_.phase[i] * ncol + column(i)] +
-                                            real(0.5) * dx - s.y[i])
-                : 0;
+        const bool fluid = P_.kind[i] == Kind::fluid;
+        rates_.overburden[i] = fluid ? sigma(i, s.y[i]) : 0;
+        rates_.overburden_wall[i] = fluid ? sigma(i, s.y[i] - real(0.5) * dx) : 0;
     });
 }
 

@@ -70,8 +70,10 @@ struct Rates {
     std::vector<real> eta_wall;
     // rheology_form = "stress": each non-Newtonian particle's deviatoric stress / rho^2.
     std::vector<real> rxx, rxy, ryy;
-    // Overburden pressure rho0 |g| (surface - y) [Pa], for yield_pressure = "overburden".
-    std::vector<real> overburden;
+    // Overburden pressure rho0 |g| (surface - y) [Pa], for yield_pressure = "overburden"
+    // (two phases: the effective stress, buoyant under water; compute_overburden), and in
+    // two-phase scenes the same at the particle's wall line, dx/2 below it.
+    std::vector<real> overburden, overburden_wall;
     // Two-phase: the local solid concentration C (eq. 18) of each particle, and the
     // pore-water pressure rho_f |g| (surface - y) [Pa] for yield_pressure = "effective".
     std::vector<real> concentration, pore_pressure;
