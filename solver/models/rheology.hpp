@@ -23,7 +23,8 @@
 //   particle's weight) with the bed friction angle delta in place of phi:
 //   tau_y,wall = p sin(delta) + c cos(delta), delta = phi unless the scene sets
 //   bed_friction_angle (Coulomb bed friction of Savage-Hutter models; solver/rates.hpp
-//   eta_wall).
+//   eta_wall). Measured: a layer slipping on a dynamic no-slip wall is held as if
+//   sin(delta) were 1.4-1.5 times larger (docs/stability.md, last section).
 //
 // MuIFriction (Jop, Forterre & Pouliquen 2006, Nature 441:727; GDR MiDi 2004): an option
 // in place of eq. 14's constant sin(phi), not the method's law. Dense granular flow
