@@ -402,8 +402,8 @@ void Simulation::compute_overburden(const StateView& s) {
             return buoyant_weight_[ph] * g * std::max<real>(0, T - y);
         const real S = column_top_[carrier * ncol + col] + real(0.5) * dx;
         const real rho_s = scene_.phases[ph].rho0;
-        const real v = rho_s * (T - y) + rho_f * std::max<real>(0, S - T) -
-                       rho_f * std::max<real>(0, S - y);
+        const real v =
+            rho_s * (T - y) + rho_f * std::max<real>(0, S - T) - rho_f * std::max<real>(0, S - y);
         return g * std::max<real>(0, v);
     };
     parallel_for_each(n, [&](std::size_t i) {

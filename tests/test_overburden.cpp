@@ -64,8 +64,8 @@ real worst_error(const io::LoadedScene& scene, int soil, real phi_deg, int& dry,
 TEST_CASE("two-phase overburden: dry above the water, buoyant below it", "[rheology]") {
     int dry = 0, n = 0;
     SECTION("a slide above the reservoir (tests/scenes/subaerial_slide.toml): dry") {
-        const auto scene = load("tests/scenes/subaerial_slide.toml",
-                                {"phase[1].yield_pressure=\"overburden\""});
+        const auto scene =
+            load("tests/scenes/subaerial_slide.toml", {"phase[1].yield_pressure=\"overburden\""});
         // Before: rho_s - rho_w for every grain, 0.487 of the dry weight above the water.
         CHECK(worst_error(scene, 1, 30.0, dry, n) < 1e-9);
         CHECK(n > 50);
@@ -84,9 +84,9 @@ TEST_CASE("two-phase overburden: dry above the water, buoyant below it", "[rheol
         CHECK(checked > 20);
     }
     SECTION("Heinrich's gravel under 0.1 m of water and more: buoyant") {
-        const auto scene = load("cases/submerged_landslide_heinrich/scene.toml",
-                                {"phase[1].yield_pressure=\"overburden\"",
-                                 "discretisation.dx=0.04"});
+        const auto scene =
+            load("cases/submerged_landslide_heinrich/scene.toml",
+                 {"phase[1].yield_pressure=\"overburden\"", "discretisation.dx=0.04"});
         CHECK(worst_error(scene, 1, 22.0, dry, n) < 1e-9);
         CHECK(n > 50);
         CHECK(dry == 0);
