@@ -1,7 +1,9 @@
 // Scene enums -> one compiled RatesLoop instantiation. Each choice is turned into a type
 // by exactly one `with_*` function: the kernel and boundary type here, the others in
-// registry_impl.hpp; adding a model means adding it to its table in registry.hpp and one
-// branch in its `with_*` function.
+// registry_impl.hpp; adding a pair model means adding it to its table in registry.hpp and
+// one branch in its `with_*` function. A phase's rheology is not a type: the loop's
+// LoopPhysics (newtonian, rheology, multiphase) is, and the law is per-phase data
+// (PhaseRheology, filled in Simulation::Simulation; docs/extending.md).
 #include "registry_impl.hpp"
 
 namespace sedisph {

@@ -5,7 +5,11 @@
 //   magnitude           |gd| = sqrt(gd_ab gd_ab / 2)                        (eq. 13)
 //                       (2D: |gd|^2 = 2 (du/dx)^2 + 2 (dv/dy)^2 + (du/dy + dv/dx)^2)
 //
-// Newtonian: eta = mu (= rho0 nu of the phase). The empty, documented prototype.
+// Newtonian: eta = mu (= rho0 nu of the phase); no type: a Newtonian phase of a rheology
+// scene takes rho0 nu in the loop (solver/rates.hpp), and a scene whose phases are all
+// Newtonian compiles the loop without any of this (LoopPhysics::newtonian). The laws below
+// are per-phase data (PhaseRheology, models/density_diffusion.hpp), evaluated once per
+// particle; docs/extending.md says how to add one.
 //
 // HerschelBulkleyPapanastasiou (Zhu, Kim & De Kee 2005; Papanastasiou 1987), eq. 15:
 //   eta = (tau_y / |gd|) (1 - exp(-m |gd|)) + mu0 |gd|^(n - 1),   capped at eta_max
