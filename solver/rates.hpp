@@ -103,7 +103,8 @@ struct RatesLoop {
                 out.txx[i] = out.txy[i] = out.tyy[i] = 0;
             if (P.kind[i] != Kind::fluid) {
                 if constexpr (NonNewtonian)
-                    out.eta[i] = out.eta_wall[i] = out.strain_rate[i] = out.yield_stress[i] = 0;
+                    out.eta[i] = out.eta_wall[i] = out.strain_rate[i] = out.yield_stress[i] =
+                        out.wall_mu[i] = out.wall_share[i] = 0;
                 if constexpr (Multi)
                     out.concentration[i] = 0;
                 return;
@@ -133,14 +134,21 @@ struct RatesLoop {
                     out.eta[i] = rh.hbp.eta(gd, tau_y);
                     // At the wall line, dx/2 below a first row: the yield stress of the
                     // overburden there, which includes the particle's own lower half, with
-                    // the bed friction angle. Known limitation: acting through the Morris
-                    // wall term at the gradient pass's |gd|, it holds a layer that slips on
-                    // the wall by 2.7 tau_y,wall (a one-row sheet by 1.7), docs/stability.md.
+                    // the bed friction angle. Acting through the Morris wall term at the
+                    // gradient pass's |gd|, it alone would hold a layer that slips on the
+                    // wall by 2.7 tau_y,wall (a one-row sheet by 1.7): cap_wall_friction
+                    // bounds its friction part by wall_mu times the wall's normal force
+                    // (Coulomb), docs/stability.md "Wall friction".
                     real p_wall = p_yield + rh.half_cell_weight;
                     if constexpr (Multi) // wet or dry below the particle (compute_overburden)
                         if (rh.yield_pressure == YieldPressure::overburden)
                             p_wall = out.overburden_wall[i];
-                    out.eta_wall[i] = rh.hbp.eta(gd, rh.yield_wall.tau_y(p_wall, gd));
+                    const real tau_w = rh.yield_wall.tau_y(p_wall, gd);
+                    out.eta_wall[i] = rh.hbp.eta(gd, tau_w);
+                    const real tau_f = tau_w - rh.yield_wall.c_cos_phi; // its friction part
+                    out.wall_mu[i] = p_wall > 0 ? tau_f / p_wall : 0;
+                    out.wall_share[i] =
+                        tau_w > 0 ? rh.hbp.yield_share(gd, tau_w) * tau_f / tau_w : 0;
                     if (!out.rxx.empty()) { // rheology_form = "stress"
                         const real dv = dudx + dvdy;
                         const real f = out.eta[i] / (s.rho[i] * s.rho[i]);
@@ -149,7 +157,7 @@ struct RatesLoop {
                         out.rxy[i] = f * (dudy + dvdx);
                     }
                 } else {
-                    out.yield_stress[i] = 0;
+                    out.yield_stress[i] = out.wall_mu[i] = out.wall_share[i] = 0;
                     out.eta[i] = out.eta_wall[i] = s.rho[i] * ctx.phases[P.phase[i]].nu;
                 }
             }
@@ -311,11 +319,11 @@ struct RatesLoop {
     /// viscosity with the no-slip factor, the stress form, SPS). At least one of i, j is
     /// fluid, the other may be a dynamic wall particle; q carries the pair with m_j = 1,
     /// (dx, dy) = x_i - x_j. Both loops (gather, pair_once) call this one function.
-    [[gnu::always_inline]] static inline Acc pair_momentum(const MomentumTerms& m, Pair& q,
-                                                           std::size_t i, std::size_t j,
-                                                           bool fluid_i, bool fluid_j,
-                                                           [[maybe_unused]] real p_i, real pr_i,
-                                                           [[maybe_unused]] real inv_rho_i) {
+    [[gnu::always_inline]] static inline Acc
+    pair_momentum(const MomentumTerms& m, Pair& q, std::size_t i, std::size_t j, bool fluid_i,
+                  bool fluid_j, [[maybe_unused]] real p_i, real pr_i,
+                  [[maybe_unused]] real inv_rho_i, [[maybe_unused]] Acc& wall_press,
+                  [[maybe_unused]] Acc& wall_visc) {
         const RateContext& ctx = m.ctx;
         const Particles& P = *ctx.P;
         const StateView& s = m.s;
@@ -353,6 +361,11 @@ struct RatesLoop {
         Acc t;
         t.ax = -pij * q.F * dx;
         t.ay = -pij * q.F * dy;
+        if constexpr (NonNewtonian && Dynamic)
+            if (!fluid_i || !fluid_j) {
+                wall_press.ax = t.ax;
+                wall_press.ay = t.ay;
+            }
         // rheology_form = "stress" between two particles of one non-Newtonian phase:
         // (tau_i/rho_i^2 + tau_j/rho_j^2) . grad W instead of the Morris term; walls and
         // other pairs keep the Morris term.
@@ -379,7 +392,13 @@ struct RatesLoop {
                     Pair qw = q;
                     qw.dvx *= beta;
                     qw.dvy *= beta;
-                    m.visc.apply(qw, t);
+                    if constexpr (NonNewtonian) {
+                        m.visc.apply(qw, wall_visc);
+                        t.ax += wall_visc.ax;
+                        t.ay += wall_visc.ay;
+                    } else {
+                        m.visc.apply(qw, t);
+                    }
                 }
             }
         } else if constexpr (Dynamic) {
@@ -446,6 +465,7 @@ struct RatesLoop {
             const real vx_i = s.vx[i], vy_i = s.vy[i], y_i = s.y[i];
             const real a_coef = real(0.01) * ph_i.c0 * ph_i.c0 / h;
             Acc acc;
+            [[maybe_unused]] Acc wp, wv; // the wall pairs' pressure and viscous parts
             real max_mu = 0;
             unsigned count = 0;
 
@@ -494,15 +514,31 @@ struct RatesLoop {
                 q.yi = y_i;
                 q.yj = s.y[j];
                 q.m_j = 1;
-                const Acc t = pair_momentum(terms, q, i, j, true, !wall_j, p_i, pr_i, inv_rho_i);
+                Acc tp, tv;
+                const Acc t =
+                    pair_momentum(terms, q, i, j, true, !wall_j, p_i, pr_i, inv_rho_i, tp, tv);
                 q.m_j = P.m[j];
                 acc.ax += q.m_j * t.ax;
                 acc.ay += q.m_j * t.ay;
+                if constexpr (NonNewtonian && Dynamic) {
+                    wp.ax += q.m_j * tp.ax;
+                    wp.ay += q.m_j * tp.ay;
+                    wv.ax += q.m_j * tv.ax;
+                    wv.ay += q.m_j * tv.ay;
+                }
                 if constexpr (Diffusion::active)
                     if (!wall_j && P.phase[i] == P.phase[j])
                         diff.apply(q, acc, ph_i);
             };
             grid.for_each_neighbor(i, xs, ys, support, pair);
+            if constexpr (NonNewtonian && Dynamic) {
+                out.wall_px[i] = wp.ax;
+                out.wall_py[i] = wp.ay;
+                out.wall_vx[i] = wv.ax;
+                out.wall_vy[i] = wv.ay;
+                if (fluid_i)
+                    cap_wall_friction(out, i, wp.ax, wp.ay, wv.ax, wv.ay, acc.ax, acc.ay);
+            }
 
             out.ax[i] = fluid_i ? acc.ax + gravity.x : 0;
             out.ay[i] = fluid_i ? acc.ay + gravity.y : 0;
@@ -554,6 +590,17 @@ struct RatesLoop {
         real* __restrict o_drho = out.drho.data();
         real* __restrict o_mu = out.max_mu.data();
         std::uint16_t* __restrict o_nb = out.neighbours.data();
+        // The wall pairs' pressure and viscous accelerations of each fluid particle.
+        [[maybe_unused]] real *o_wpx = nullptr, *o_wpy = nullptr, *o_wvx = nullptr,
+                              *o_wvy = nullptr;
+        if constexpr (NonNewtonian && Dynamic) {
+            for (auto* a : {&out.wall_px, &out.wall_py, &out.wall_vx, &out.wall_vy})
+                std::fill(a->begin(), a->end(), real(0));
+            o_wpx = out.wall_px.data();
+            o_wpy = out.wall_py.data();
+            o_wvx = out.wall_vx.data();
+            o_wvy = out.wall_vy.data();
+        }
         auto add_neighbour = [&](std::size_t j, real mu) SEDISPH_LAMBDA_INLINE {
             o_mu[j] = std::max(o_mu[j], mu);
             o_nb[j] = static_cast<std::uint16_t>(o_nb[j] + (o_nb[j] != 65535));
@@ -569,6 +616,7 @@ struct RatesLoop {
             const real pr_i = p_i * inv_rho_i * inv_rho_i;
             const real vx_i = s.vx[i], vy_i = s.vy[i], y_i = s.y[i];
             Acc acc;
+            [[maybe_unused]] Acc wp, wv; // the wall pairs' pressure and viscous parts
             real max_mu = 0;
             unsigned count = 0;
 
@@ -641,10 +689,25 @@ struct RatesLoop {
                 q.c_j = ctx.phases[P.phase[j]].c0;
                 q.yi = y_i;
                 q.yj = s.y[j];
-                const Acc t = pair_momentum(terms, q, i, j, fluid_i, fluid_j, p_i, pr_i, inv_rho_i);
+                Acc tp, tv;
+                const Acc t =
+                    pair_momentum(terms, q, i, j, fluid_i, fluid_j, p_i, pr_i, inv_rho_i, tp, tv);
                 if (fluid_i) {
                     acc.ax += m_j * t.ax;
                     acc.ay += m_j * t.ay;
+                }
+                if constexpr (NonNewtonian && Dynamic) {
+                    if (fluid_i) {
+                        wp.ax += m_j * tp.ax;
+                        wp.ay += m_j * tp.ay;
+                        wv.ax += m_j * tv.ax;
+                        wv.ay += m_j * tv.ay;
+                    } else {
+                        o_wpx[j] -= m_i * tp.ax;
+                        o_wpy[j] -= m_i * tp.ay;
+                        o_wvx[j] -= m_i * tv.ax;
+                        o_wvy[j] -= m_i * tv.ay;
+                    }
                 }
                 if constexpr (Diffusion::active)
                     if (fluid_i && fluid_j && P.phase[i] == P.phase[j])
@@ -657,6 +720,13 @@ struct RatesLoop {
             });
             o_ax[i] += acc.ax;
             o_ay[i] += acc.ay;
+            if constexpr (NonNewtonian && Dynamic)
+                if (fluid_i) {
+                    o_wpx[i] += wp.ax;
+                    o_wpy[i] += wp.ay;
+                    o_wvx[i] += wv.ax;
+                    o_wvy[i] += wv.ay;
+                }
             o_drho[i] += acc.drho;
             o_mu[i] = std::max(o_mu[i], max_mu);
             o_nb[i] = static_cast<std::uint16_t>(std::min<unsigned>(o_nb[i] + count, 65535u));
@@ -665,12 +735,42 @@ struct RatesLoop {
         // Gravity on fluid; wall particles keep their prescribed motion.
         parallel_for_each(n, [&](std::size_t i) {
             if (P.kind[i] == Kind::fluid) {
+                if constexpr (NonNewtonian && Dynamic)
+                    cap_wall_friction(out, i, out.wall_px[i], out.wall_py[i], out.wall_vx[i],
+                                      out.wall_vy[i], out.ax[i], out.ay[i]);
                 out.ax[i] += gravity.x;
                 out.ay[i] += gravity.y;
             } else {
                 out.ax[i] = out.ay[i] = 0;
             }
         });
+    }
+
+    /// Coulomb wall friction: the tangential part of the friction share (wall_share) of
+    /// the wall pairs' viscous acceleration wv is at most wall_mu times the acceleration
+    /// the wall's pressure gives the particle (wp, the normal force that carries its
+    /// weight). Tangential means normal to wp; the normal part of wv, which resists a
+    /// particle's approach to the wall, is not a friction and is left whole.
+    SEDISPH_INLINE static void cap_wall_friction(const Rates& out, std::size_t i, real wpx,
+                                                 real wpy, real wvx, real wvy, real& ax, real& ay) {
+        const real f = out.wall_share[i];
+        if (!(f > 0))
+            return;
+        const real wp = std::sqrt(wpx * wpx + wpy * wpy);
+        real fx = f * wvx, fy = f * wvy;
+        if (wp > 0) { // drop the normal part
+            const real nx = wpx / wp, ny = wpy / wp;
+            const real fn = fx * nx + fy * ny;
+            fx -= fn * nx;
+            fy -= fn * ny;
+        }
+        const real mag = std::sqrt(fx * fx + fy * fy);
+        const real cap = out.wall_mu[i] * wp;
+        if (mag > cap) {
+            const real k = 1 - cap / mag;
+            ax -= k * fx;
+            ay -= k * fy;
+        }
     }
 
     static MomentumTerms make_terms(const RateContext& ctx, const StateView& s, const Rates& out) {

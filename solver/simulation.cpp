@@ -478,6 +478,9 @@ void Simulation::size_scratch() {
     if (scene_.non_newtonian() || scene_.multiphase()) {
         rates_.eta.resize(n);
         rates_.eta_wall.resize(n);
+        for (auto* a : {&rates_.wall_mu, &rates_.wall_share, &rates_.wall_px, &rates_.wall_py,
+                        &rates_.wall_vx, &rates_.wall_vy})
+            a->resize(n);
         rates_.strain_rate.resize(n);
         rates_.yield_stress.resize(n);
         if (scene_.rheology_form == RheologyForm::stress) {

@@ -68,6 +68,10 @@ struct Rates {
     // half_cell_weight), so that a particle row next to a wall carries the yield stress of
     // the wall's overburden, not of its own centre (models/rheology.hpp).
     std::vector<real> eta_wall;
+    // Coulomb wall friction (dynamic walls, rheology scenes; solver/rates.hpp
+    // cap_wall_friction): the friction coefficient of the wall law, the friction share of
+    // eta_wall, and the wall pairs' pressure and viscous accelerations of the evaluation.
+    std::vector<real> wall_mu, wall_share, wall_px, wall_py, wall_vx, wall_vy;
     // rheology_form = "stress": each non-Newtonian particle's deviatoric stress / rho^2.
     std::vector<real> rxx, rxy, ryy;
     // Overburden pressure rho0 |g| (surface - y) [Pa], for yield_pressure = "overburden"

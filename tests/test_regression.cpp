@@ -663,10 +663,26 @@ TEST_CASE("frictional slope: a layer holds when sin(phi) > tan(slope) and slides
             "bed") {
         // Strong enough not to shear (the phi = 40 deg section: every row within 0.25 dx),
         // but its friction on the bed is not: the bottom row itself slides. Measured: the
-        // bottom row 10.7 dx, the top 17.7 dx (the wall pairs' no-slip extrapolation spreads
+        // bottom row 21.7 dx, the top 32.7 dx (the wall pairs' no-slip extrapolation spreads
         // the slip over the first rows, within the kernel's reach of the wall).
         const real d = run(40.0, {"phase[0].bed_friction_angle=15.0"});
         CHECK(d > 5.0);
         CHECK(bottom_row > 5.0);
+    }
+    SECTION("phi = 40 deg held inside, bed friction 30 deg (sin 0.5 < tan 30): slips on the "
+            "bed") {
+        // Coulomb wall friction (solver/rates.hpp cap_wall_friction): the bed's traction is
+        // at most sin(30) times the wall's normal force, below the layer's weight along the
+        // slope. Without that bound the Morris wall term held it (0.04 dx: it acted as a
+        // bed about 1.5 times stronger). Free slip would accelerate it by g cos 30 (tan 30 -
+        // sin 30) = 0.65 m/s^2, 16 dx in 1 s, but the case's Bingham mu0 = 10 Pa s drags
+        // too; measured: the bottom row 5.3 dx, the top 9.8 dx (2 dx: 8 times the held
+        // bound below).
+        run(40.0, {"phase[0].bed_friction_angle=30.0"});
+        CHECK(bottom_row > 2.0);
+    }
+    SECTION("phi = 40 deg inside, bed friction 38 deg (sin 0.62 > tan 30): held") {
+        // Measured: 0.16 dx, the creep of the phi = 40 deg section (same bound).
+        CHECK(run(40.0, {"phase[0].bed_friction_angle=38.0"}) < 0.25);
     }
 }

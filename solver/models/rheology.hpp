@@ -27,8 +27,10 @@
 //   particle's weight) with the bed friction angle delta in place of phi:
 //   tau_y,wall = p sin(delta) + c cos(delta), delta = phi unless the scene sets
 //   bed_friction_angle (Coulomb bed friction of Savage-Hutter models; solver/rates.hpp
-//   eta_wall). Measured: a layer slipping on a dynamic no-slip wall is held as if
-//   sin(delta) were 1.4-1.5 times larger (docs/stability.md, last section).
+//   eta_wall). On dynamic walls the friction part of the wall pairs' viscous force is
+//   then bounded by Coulomb's law, at most tau_f / p_wall (sin(delta), or mu(I)) times
+//   the wall's pressure (normal) force on the particle (solver/rates.hpp
+//   cap_wall_friction; docs/stability.md "Wall friction").
 //
 // MuIFriction (Jop, Forterre & Pouliquen 2006, Nature 441:727; GDR MiDi 2004): an option
 // in place of eq. 14's constant sin(phi), not the method's law. Dense granular flow
@@ -108,6 +110,22 @@ struct HerschelBulkleyPapanastasiou {
             e = tau_y / gd * (-std::expm1(-m * gd)) + (n == 1 ? mu0 : mu0 * std::pow(gd, n - 1));
         }
         return std::min(e, eta_max);
+    }
+
+    /// The share of eta(gd, tau) before its cap that is the yield term
+    /// (tau / |gd|) (1 - exp(-m |gd|)), in [0, 1].
+    real yield_share(real gd, real tau) const {
+        if (!(tau > 0))
+            return 0;
+        real ey, ev;
+        if (gd * m < 1e-6) {
+            ey = tau * m * (1 - real(0.5) * m * gd);
+            ev = (n == 1) ? mu0 : (gd > 0 ? mu0 * std::pow(gd, n - 1) : eta_max);
+        } else {
+            ey = tau / gd * (-std::expm1(-m * gd));
+            ev = n == 1 ? mu0 : mu0 * std::pow(gd, n - 1);
+        }
+        return ey + ev > 0 ? ey / (ey + ev) : 0;
     }
 };
 

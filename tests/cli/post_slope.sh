@@ -7,7 +7,7 @@
 #    largest x of a soil particle within 2 dx of the slope, it is never more than a spacing
 #    behind (the 0.5 fill level lies half a spacing beyond a full layer's last particle) nor
 #    3 spacings ahead (its band reaches 2h = 3 dx above the bed, so grains further off the
-#    slope than the raw measure's 2 dx count; measured: -0.5 to +1.6 dx);
+#    slope than the raw measure's 2 dx count; measured: +0.3 to +2.1 dx);
 #  - it never steps back by more than 1.5 spacings (once the nose mixes with the water,
 #    after 0.6 s, the raw measure itself jumps by several spacings either way).
 # A level bed through the slide's lowest particle, as before, put the front 5 to 15

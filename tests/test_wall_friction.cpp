@@ -1,0 +1,87 @@
+// Coulomb wall friction (solver/rates.hpp cap_wall_friction): the friction part of a fluid
+// particle's wall viscous force is at most tau_f / p_wall (sin(delta)) times the wall's
+// pressure force on it. The slow, obvious check is Coulomb's law on the totals of a plug
+// that slides on a flat bed: with every particle at the same velocity, the fluid's internal
+// forces cancel pair by pair, so the sum of m_i a_i along the bed is the wall's traction,
+// and the wall's normal force is the sum of the wall pairs' pressure forces.
+#include "io/scene_reader.hpp"
+#include "solver/models/rheology.hpp"
+#include "solver/simulation.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+using namespace sedisph;
+namespace fs = std::filesystem;
+
+TEST_CASE("HBP yield_share is the yield term's share of the uncapped viscosity", "[rheology]") {
+    HerschelBulkleyPapanastasiou law{0.15, 0.25, 50.0, 1e30};
+    const real tau = 120;
+    for (real gd : {1e-12, 1e-9, 1.9e-8, 2.1e-8, 1e-6, 1e-3, 0.1, 1.0, 10.0, 300.0}) {
+        INFO("gd = " << gd);
+        // Slow: both terms from their definitions in long double.
+        const long double g = gd;
+        const long double ey = tau * (1 - std::exp(-50.0L * g)) / g;
+        const long double ev = 0.15L * std::pow(g, -0.75L);
+        CHECK(law.yield_share(gd, tau) == Approx(double(ey / (ey + ev))).epsilon(1e-6));
+    }
+    CHECK(law.yield_share(1.0, 0) == 0);
+    // Bingham (n = 1) at rest: eta -> tau m + mu0, the share tau m / (tau m + mu0).
+    HerschelBulkleyPapanastasiou bingham{10.0, 1.0, 100.0, 1e30};
+    CHECK(bingham.yield_share(0, 300) == Approx(300.0 * 100 / (300.0 * 100 + 10)));
+}
+
+TEST_CASE("a plug sliding on the bed is held by sin(delta) times the wall's normal force",
+          "[wall_friction]") {
+    // cases/static_slope_hbp as a level, purely frictional layer (phi = 40 deg inside, the
+    // bed's delta below), H = 0.16 m, dx = 0.02 m, periodic in x, at rest in y
+    // (hydrostatic start) and sliding at U along the bed. mu0 = 1e-3 Pa s leaves only
+    // friction: mu0 U / dx = 5e-3 Pa against the bed's ~600 Pa of friction.
+    // (At this hydrostatic start both wall densities give the same, linear, wall pressure.)
+    const std::string wall_density = GENERATE(as<std::string>{}, "continuity", "extrapolated");
+    const real delta = GENERATE(15.0, 30.0);
+    const real U = 0.1;
+    const io::LoadedScene scene = io::read_scene(
+        (fs::path(SEDISPH_SOURCE_DIR) / "cases" / "static_slope_hbp" / "scene.toml").string(),
+        {"physics.gravity=[0.0,-9.81]", "phase[0].cohesion=0.0", "phase[0].friction_angle=40.0",
+         "phase[0].bed_friction_angle=" + std::to_string(delta), "phase[0].mu0=0.001",
+         "phase[0].m=1000.0", "phase[0].eta_max=20000.0", "phase[0].max_speed=2.0",
+         "discretisation.dx=0.02", "domain.min=[0.0,-0.1]", "domain.max=[0.24,0.4]",
+         "fluid[0].box_max=[0.24,0.16]", "wall[0].points=[[0.0,0.0],[0.24,0.0]]",
+         "boundary.wall_density=\"" + wall_density + "\""});
+    Simulation sim(scene.spec);
+    Particles& S = sim.state();
+    for (std::size_t i = 0; i < S.size(); ++i)
+        if (S.kind[i] == Kind::fluid)
+            S.vx[i] = U;
+    const Rates& r = sim.compute_rates();
+    const Particles& P = sim.particles();
+    real Fx = 0, Fy_internal_and_wall = 0, N = 0, W = 0, uncapped = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.kind[i] == Kind::fluid) {
+            Fx += P.m[i] * r.ax[i];
+            Fy_internal_and_wall += P.m[i] * (r.ay[i] + 9.81);
+            N += P.m[i] * r.wall_py[i];
+            W += P.m[i] * 9.81;
+            uncapped += P.m[i] * r.wall_share[i] * r.wall_vx[i];
+        }
+    INFO("wall density " << wall_density << ", delta = " << delta << ": traction " << Fx
+                         << " N/m, normal force " << N << " N/m, weight " << W
+                         << " N/m, the friction part before the bound " << uncapped << " N/m");
+    // The wall carries the plug's weight (hydrostatic start: within 5 %).
+    CHECK(N == Approx(W).epsilon(0.05));
+    CHECK(Fy_internal_and_wall == Approx(N).epsilon(0.01));
+    // The Morris wall term alone asks for far more than Coulomb allows (the reason for the
+    // bound, docs/stability.md "Wall friction"), so the bound is what acts ...
+    const real mu = std::sin(delta * M_PI / 180);
+    CHECK(-uncapped > 1.3 * mu * N);
+    // ... and the traction opposes the slip with Coulomb's mu N, to 1 % (the consistency
+    // term mu0 is 1e-5 of it; the rest is the bound's sum over particles of mu |wp_i|
+    // against mu |sum wp_i|, equal on a flat bed).
+    CHECK(Fx < 0);
+    CHECK(-Fx == Approx(mu * N).epsilon(0.01));
+}
