@@ -149,10 +149,13 @@ archived = [name for name in ARCHIVED if not os.path.exists(f"{out}/{name}/summa
 for name in archived:
     print(ARCHIVED[name])
 if archived:
-    print("\n\\* Not re-run here: measured on 2026-12-18 (`scripts/granular_study.sh --finest`) "
-          "with the earlier front measure, whose bed was a level through the lowest bead minus "
-          "dx/2; on the other runs the current measure (the bed at the walls' surface) moved L by "
-          "at most 0.01a and H by -0.02 to -0.03 h0.")
+    print("\n\\* Not re-run here, and **not comparable with the rows above**: measured on "
+          "2026-12-18 (`scripts/granular_study.sh --finest`), before the Coulomb wall friction "
+          "of 2026-12-21 (docs/stability.md, \"Wall friction\"), which moved these two laws by "
+          "+0.21a and +0.26a at l0/20 and by +0.09a and +0.28a at l0/40, and with the earlier "
+          "front measure, whose bed was a level through the lowest bead minus dx/2 (the current "
+          "one, the bed at the walls' surface, moved L by at most 0.01a and H by -0.02 to "
+          "-0.03 h0).")
 
 # Static core: initial positions coloured by the largest speed each particle reached.
 best = "fine" if os.path.exists(f"{out}/fine/summary.json") else "coarse"
