@@ -49,7 +49,7 @@ if [[ -f $OUT/dx0.01/summary.json && ( ! -f $ref || $OUT/dx0.01/summary.json -nt
     {
         echo "# SediSPH's own reference (not laboratory data): the water surface at t = 0.8 s of"
         echo "# cases/submerged_landslide_heinrich at dx = 0.01 m, made by scripts/heinrich_study.sh --fine"
-        echo "# at git revision $(git rev-parse --short HEAD) with sedisph-post surface --phase water --times 0.8"
+        echo "# at git revision $(git describe --always --dirty) with sedisph-post surface --phase water --times 0.8"
         echo "# (the longest polyline). Columns: x_m, y_m [m]."
         echo "x_m,y_m"
         awk -F, '!/^#/ && NR > 1 && $2 == 0 {print $3 "," $4}' "$OUT/dx0.01/surface_0.8.csv" | grep -v x_m
