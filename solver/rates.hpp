@@ -144,11 +144,14 @@ struct RatesLoop {
                         if (rh.yield_pressure == YieldPressure::overburden)
                             p_wall = out.overburden_wall[i];
                     const real tau_w = rh.yield_wall.tau_y(p_wall, gd);
-                    out.eta_wall[i] = rh.hbp.eta(gd, tau_w);
-                    const real tau_f = tau_w - rh.yield_wall.c_cos_phi; // its friction part
+                    const auto tw = rh.hbp.terms(gd, tau_w); // eta_wall's two terms
+                    const real e_w = tw.yield + tw.consistency;
+                    out.eta_wall[i] = std::min(e_w, rh.hbp.eta_max);
+                    // Coulomb's bound (cap_wall_friction): the friction coefficient, and
+                    // the friction part's share of eta_wall (its yield term less cohesion).
+                    const real tau_f = tau_w - rh.yield_wall.c_cos_phi;
                     out.wall_mu[i] = p_wall > 0 ? tau_f / p_wall : 0;
-                    out.wall_share[i] =
-                        tau_w > 0 ? rh.hbp.yield_share(gd, tau_w) * tau_f / tau_w : 0;
+                    out.wall_share[i] = tau_w > 0 && e_w > 0 ? tw.yield / e_w * tau_f / tau_w : 0;
                     if (!out.rxx.empty()) { // rheology_form = "stress"
                         const real dv = dudx + dvdy;
                         const real f = out.eta[i] / (s.rho[i] * s.rho[i]);

@@ -18,7 +18,8 @@
 using namespace sedisph;
 namespace fs = std::filesystem;
 
-TEST_CASE("HBP yield_share is the yield term's share of the uncapped viscosity", "[rheology]") {
+TEST_CASE("HBP terms are the yield and consistency terms whose capped sum is eta", "[rheology]") {
+    // The bound's friction share (solver/rates.hpp) is terms().yield over their sum.
     HerschelBulkleyPapanastasiou law{0.15, 0.25, 50.0, 1e30};
     const real tau = 120;
     for (real gd : {1e-12, 1e-9, 1.9e-8, 2.1e-8, 1e-6, 1e-3, 0.1, 1.0, 10.0, 300.0}) {
@@ -27,12 +28,15 @@ TEST_CASE("HBP yield_share is the yield term's share of the uncapped viscosity",
         const long double g = gd;
         const long double ey = tau * (1 - std::exp(-50.0L * g)) / g;
         const long double ev = 0.15L * std::pow(g, -0.75L);
-        CHECK(law.yield_share(gd, tau) == Approx(double(ey / (ey + ev))).epsilon(1e-6));
+        const auto t = law.terms(gd, tau);
+        CHECK(t.yield == Approx(double(ey)).epsilon(1e-9));
+        CHECK(t.consistency == Approx(double(ev)).epsilon(1e-12));
+        CHECK(law.eta(gd, tau) == t.yield + t.consistency);
     }
-    CHECK(law.yield_share(1.0, 0) == 0);
-    // Bingham (n = 1) at rest: eta -> tau m + mu0, the share tau m / (tau m + mu0).
+    // Bingham (n = 1) at rest: eta -> tau m + mu0.
     HerschelBulkleyPapanastasiou bingham{10.0, 1.0, 100.0, 1e30};
-    CHECK(bingham.yield_share(0, 300) == Approx(300.0 * 100 / (300.0 * 100 + 10)));
+    CHECK(bingham.terms(0, 300).yield == Approx(300.0 * 100));
+    CHECK(bingham.terms(0, 300).consistency == 10);
 }
 
 TEST_CASE("a plug sliding on the bed is held by sin(delta) times the wall's normal force",

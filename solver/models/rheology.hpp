@@ -99,33 +99,22 @@ struct HerschelBulkleyPapanastasiou {
     real m = 100;          // [s]
     real eta_max = 1e3;    // [Pa s]
 
-    /// Effective viscosity [Pa s] at strain rate gd [1/s] and yield stress tau_y [Pa].
-    real eta(real gd, real tau_y) const {
-        real e;
-        if (gd * m < 1e-6) {
-            // (1 - exp(-m gd)) / gd -> m (1 - m gd / 2): no 0/0 at rest.
-            e = tau_y * m * (1 - real(0.5) * m * gd);
-            e += (n == 1) ? mu0 : (gd > 0 ? mu0 * std::pow(gd, n - 1) : eta_max);
-        } else {
-            e = tau_y / gd * (-std::expm1(-m * gd)) + (n == 1 ? mu0 : mu0 * std::pow(gd, n - 1));
-        }
-        return std::min(e, eta_max);
+    /// The two terms of eta before its cap [Pa s]: the yield term (tau_y / |gd|)
+    /// (1 - exp(-m |gd|)) and the consistency term mu0 |gd|^(n - 1).
+    struct Terms {
+        real yield, consistency;
+    };
+    Terms terms(real gd, real tau_y) const {
+        if (gd * m < 1e-6) // (1 - exp(-m gd)) / gd -> m (1 - m gd / 2): no 0/0 at rest.
+            return {tau_y * m * (1 - real(0.5) * m * gd),
+                    (n == 1) ? mu0 : (gd > 0 ? mu0 * std::pow(gd, n - 1) : eta_max)};
+        return {tau_y / gd * (-std::expm1(-m * gd)), n == 1 ? mu0 : mu0 * std::pow(gd, n - 1)};
     }
 
-    /// The share of eta(gd, tau) before its cap that is the yield term
-    /// (tau / |gd|) (1 - exp(-m |gd|)), in [0, 1].
-    real yield_share(real gd, real tau) const {
-        if (!(tau > 0))
-            return 0;
-        real ey, ev;
-        if (gd * m < 1e-6) {
-            ey = tau * m * (1 - real(0.5) * m * gd);
-            ev = (n == 1) ? mu0 : (gd > 0 ? mu0 * std::pow(gd, n - 1) : eta_max);
-        } else {
-            ey = tau / gd * (-std::expm1(-m * gd));
-            ev = n == 1 ? mu0 : mu0 * std::pow(gd, n - 1);
-        }
-        return ey + ev > 0 ? ey / (ey + ev) : 0;
+    /// Effective viscosity [Pa s] at strain rate gd [1/s] and yield stress tau_y [Pa].
+    real eta(real gd, real tau_y) const {
+        const Terms t = terms(gd, tau_y);
+        return std::min(t.yield + t.consistency, eta_max);
     }
 };
 
