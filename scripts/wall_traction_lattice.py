@@ -7,7 +7,7 @@
 #   the particles' shares of the wall, 2 |sum_w V_w grad W| summed over the rows (1 when
 #   the rows within 2h cover the wall)
 #   a linear shear u = G y: the wall traction / (eta G) (right: 1)
-# docs/stability.md, "a slipping layer is held harder than its bed friction".
+# docs/stability.md, "Wall friction" (why the wall pairs alone over-hold a slipping layer).
 # Usage: /usr/bin/python3 scripts/wall_traction_lattice.py
 import numpy as np
 def F_w(r, h):
