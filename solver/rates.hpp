@@ -523,12 +523,13 @@ struct RatesLoop {
                 q.m_j = P.m[j];
                 acc.ax += q.m_j * t.ax;
                 acc.ay += q.m_j * t.ay;
-                if constexpr (NonNewtonian && Dynamic) {
-                    wp.ax += q.m_j * tp.ax;
-                    wp.ay += q.m_j * tp.ay;
-                    wv.ax += q.m_j * tv.ax;
-                    wv.ay += q.m_j * tv.ay;
-                }
+                if constexpr (NonNewtonian && Dynamic)
+                    if (wall_j) { // only wall pairs fill tp, tv
+                        wp.ax += q.m_j * tp.ax;
+                        wp.ay += q.m_j * tp.ay;
+                        wv.ax += q.m_j * tv.ax;
+                        wv.ay += q.m_j * tv.ay;
+                    }
                 if constexpr (Diffusion::active)
                     if (!wall_j && P.phase[i] == P.phase[j])
                         diff.apply(q, acc, ph_i);
@@ -699,19 +700,20 @@ struct RatesLoop {
                     acc.ax += m_j * t.ax;
                     acc.ay += m_j * t.ay;
                 }
-                if constexpr (NonNewtonian && Dynamic) {
-                    if (fluid_i) {
-                        wp.ax += m_j * tp.ax;
-                        wp.ay += m_j * tp.ay;
-                        wv.ax += m_j * tv.ax;
-                        wv.ay += m_j * tv.ay;
-                    } else {
-                        o_wpx[j] -= m_i * tp.ax;
-                        o_wpy[j] -= m_i * tp.ay;
-                        o_wvx[j] -= m_i * tv.ax;
-                        o_wvy[j] -= m_i * tv.ay;
+                if constexpr (NonNewtonian && Dynamic)
+                    if (fluid_i != fluid_j) { // only wall pairs fill tp, tv
+                        if (fluid_i) {
+                            wp.ax += m_j * tp.ax;
+                            wp.ay += m_j * tp.ay;
+                            wv.ax += m_j * tv.ax;
+                            wv.ay += m_j * tv.ay;
+                        } else {
+                            o_wpx[j] -= m_i * tp.ax;
+                            o_wpy[j] -= m_i * tp.ay;
+                            o_wvx[j] -= m_i * tv.ax;
+                            o_wvy[j] -= m_i * tv.ay;
+                        }
                     }
-                }
                 if constexpr (Diffusion::active)
                     if (fluid_i && fluid_j && P.phase[i] == P.phase[j])
                         diff.apply_both(q, ph_i, m_i, m_j, inv_rho_i, acc.drho, drho_j);
