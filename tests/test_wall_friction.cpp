@@ -5,6 +5,7 @@
 // forces cancel pair by pair, so the sum of m_i a_i along the bed is the wall's traction,
 // and the wall's normal force is the sum of the wall pairs' pressure forces.
 #include "io/scene_reader.hpp"
+#include "solver/eos.hpp"
 #include "solver/models/rheology.hpp"
 #include "solver/simulation.hpp"
 
@@ -45,9 +46,13 @@ TEST_CASE("a plug sliding on the bed is held by sin(delta) times the wall's norm
     // bed's delta below), H = 0.16 m, dx = 0.02 m, periodic in x, at rest in y
     // (hydrostatic start) and sliding at U along the bed. mu0 = 1e-3 Pa s leaves only
     // friction: mu0 U / dx = 5e-3 Pa against the bed's ~600 Pa of friction.
-    // (At this hydrostatic start both wall densities give the same, linear, wall pressure.)
+    // At the hydrostatic start both wall densities give the same, linear, wall pressure;
+    // with the fluid's pressure raised by a uniform p_extra they part: an extrapolated
+    // (mDBC) wall takes the fluid's pressure, a continuity wall keeps its own density, so
+    // the two walls press on the plug differently and the bound must follow each.
     const std::string wall_density = GENERATE(as<std::string>{}, "continuity", "extrapolated");
     const real delta = GENERATE(15.0, 30.0);
+    const real p_extra = GENERATE(0.0, 300.0);
     const real U = 0.1;
     const io::LoadedScene scene = io::read_scene(
         (fs::path(SEDISPH_SOURCE_DIR) / "cases" / "static_slope_hbp" / "scene.toml").string(),
@@ -59,9 +64,14 @@ TEST_CASE("a plug sliding on the bed is held by sin(delta) times the wall's norm
          "boundary.wall_density=\"" + wall_density + "\""});
     Simulation sim(scene.spec);
     Particles& S = sim.state();
+    const PhaseSpec& ph = scene.spec.phases[0];
+    const TaitEos eos{ph.rho0, ph.c0, ph.gamma};
     for (std::size_t i = 0; i < S.size(); ++i)
-        if (S.kind[i] == Kind::fluid)
+        if (S.kind[i] == Kind::fluid) {
             S.vx[i] = U;
+            S.p[i] += p_extra;
+            S.rho[i] = eos.density(S.p[i]);
+        }
     const Rates& r = sim.compute_rates();
     const Particles& P = sim.particles();
     real Fx = 0, Fy_internal_and_wall = 0, N = 0, W = 0, uncapped = 0;
@@ -73,11 +83,17 @@ TEST_CASE("a plug sliding on the bed is held by sin(delta) times the wall's norm
             W += P.m[i] * 9.81;
             uncapped += P.m[i] * r.wall_share[i] * r.wall_vx[i];
         }
-    INFO("wall density " << wall_density << ", delta = " << delta << ": traction " << Fx
-                         << " N/m, normal force " << N << " N/m, weight " << W
-                         << " N/m, the friction part before the bound " << uncapped << " N/m");
-    // The wall carries the plug's weight (hydrostatic start: within 5 %).
-    CHECK(N == Approx(W).epsilon(0.05));
+    INFO("wall density " << wall_density << ", delta = " << delta << ", p_extra = " << p_extra
+                         << " Pa: traction " << Fx << " N/m, normal force " << N << " N/m, weight "
+                         << W << " N/m, the friction part before the bound " << uncapped << " N/m");
+    // The wall carries the plug's weight, and the raised pressure over the bed's length
+    // L = 0.24 m: all of it for an mDBC wall, whose pressure rises with the fluid's; half of
+    // it for a continuity wall, where only the fluid particle's p_i / rho_i^2 of the pair's
+    // p_i / rho_i^2 + p_b / rho_b^2 rises. Within 2 % (measured: 0.6-0.7 % below, the
+    // kernel sums' truncation at the free surface and the wall's last row).
+    const real L = 0.24;
+    const real share = wall_density == "extrapolated" ? 1.0 : 0.5;
+    CHECK(N == Approx(W + share * p_extra * L).epsilon(0.02));
     CHECK(Fy_internal_and_wall == Approx(N).epsilon(0.01));
     // The Morris wall term alone asks for far more than Coulomb allows (the reason for the
     // bound, docs/stability.md "Wall friction"), so the bound is what acts ...
