@@ -290,6 +290,56 @@ BuiltScene build_particles(const SceneSpec& scene) {
                      std::to_string(static_cast<int>(std::lround(100 * (1 - lattice / area)))) +
                      " % less, so its mass is that much smaller): dx = " + fmt(dx) +
                      " m is coarse for this region"});
+        // An edge along x or y that is not a whole number of spacings from the lattice's
+        // origin: a node is the region's when its centre is inside, so the particles' cells
+        // end at the multiple of dx nearest the edge, up to half a spacing short of it or
+        // past it. A wall or gate on that edge then starts up to a spacing from the fluid
+        // instead of dx/2, and the fluid slumps into the gap before anything else moves (a
+        // granular column at a spacing that does not divide its width ran out 15 % further:
+        // docs/scene-format.md, "Fluid regions"). An edge shared with another region is not
+        // one: the two interlock on the common lattice.
+        const std::size_t nc = reg.polygon.size();
+        for (std::size_t c = 0; c < nc; ++c) {
+            const Vec2 a = reg.polygon[c], b = reg.polygon[(c + 1) % nc];
+            const bool vertical = a.x == b.x && a.y != b.y, horizontal = a.y == b.y && a.x != b.x;
+            if (!vertical && !horizontal)
+                continue;
+            const real e = vertical ? a.x : a.y;
+            const Vec2 mid = {real(0.5) * (a.x + b.x), real(0.5) * (a.y + b.y)};
+            const Vec2 step = vertical ? Vec2{real(0.25) * dx, 0} : Vec2{0, real(0.25) * dx};
+            const bool inside_below = point_in_polygon(mid - step, reg.polygon);
+            if (inside_below == point_in_polygon(mid + step, reg.polygon))
+                continue; // a sliver thinner than dx/2, or an edge the region runs along
+            const Vec2 outside = inside_below ? mid + step : mid - step;
+            bool shared = false;
+            for (std::size_t o = 0; o < scene.fluids.size(); ++o)
+                shared = shared || (o != r && point_in_polygon(outside, scene.fluids[o].polygon));
+            if (shared)
+                continue;
+            // Where the cells end: the multiple of dx nearest the edge; when a node lies on
+            // the edge itself (a half-integer), point_in_polygon decides whose it is.
+            const real u = e / dx;
+            real k = std::round(u);
+            if (std::abs(u - std::floor(u) - real(0.5)) < real(1e-9)) {
+                const bool node_inside = point_in_polygon(mid, reg.polygon);
+                k = (inside_below == node_inside) ? std::ceil(u) : std::floor(u);
+            }
+            const real short_by = inside_below ? e - k * dx : k * dx - e; // < 0: past it
+            if (std::abs(short_by) > real(0.25) * dx) {
+                auto r2 = [](real v) { return fmt(std::round(v * 100) / 100); };
+                const char* axis = vertical ? "x" : "y";
+                out.warnings.push_back(
+                    {reg.label, "polygon",
+                     std::string("its edge ") + axis + " = " + fmt(e) + " m is " + r2(u) +
+                         " spacings from the origin: the lattice (nodes at (i + 1/2) dx) ends " +
+                         fmt(std::abs(short_by)) + " m (" + r2(std::abs(short_by) / dx) + " dx) " +
+                         (short_by > 0 ? "short of" : "past") +
+                         " it, so a wall or gate along that edge starts " +
+                         r2(real(0.5) + short_by / dx) +
+                         " dx from the fluid, not 0.5 dx (choose a dx that divides " + fmt(e) +
+                         " m, or move the edge)"});
+            }
+        }
         out.region_area.push_back(area);
         out.region_count.push_back(count);
     }
