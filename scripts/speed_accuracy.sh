@@ -2,8 +2,8 @@
 # The sweeps of docs/speed-accuracy.md: dam break (Martin & Moyce) and hydrostatic tank,
 # each axis varied alone around a base setting, one run at a time on one thread
 # (`--jobs 1 --threads 1`: the machine is shared). ~15 min on 2 cores, presets ~6 min;
-# the granular collapse and the submerged landslide (ONLY=sediment) ~35 min more, on two
-# threads per run (their runs are longer; the dx = 0.01 m landslide reference of
+# the granular collapse (ONLY=granular, ~25 min) and the submerged landslide (ONLY=sediment:
+# both) ~50 min more, on two threads per run (their runs are longer; the dx = 0.01 m landslide reference of
 # cases/submerged_landslide_heinrich/expect.toml comes from scripts/heinrich_study.sh --fine).
 # Usage: [ONLY=all|presets|fluid|sediment|granular|landslide] scripts/speed_accuracy.sh [BUILD_DIR]
 set -euo pipefail
@@ -62,18 +62,25 @@ two=(--jobs 1 --threads 2 --overwrite ${COLLECT:+--collect})
 if [[ $only == all || $only == sediment || $only == granular ]]; then
 # Granular collapse (cases/granular_collapse_lajeunesse/expect.toml: the deposit front
 # against the centre of the 1.2a-1.8a run-out band), to 0.6 s, base l0/20 (0.00265 m) and
-# eta_max = 1000 Pa s. Its step is the viscous one, 0.125 h^2 rho/eta_max, in nearly every
-# step: CFL and c0 do not set its cost, so spacing and the cap are the axes.
+# eta_max = 1000 Pa s; spacings l0/20 and l0/30, whole numbers of spacings across the column
+# (at l0/26.5 the column stops half a spacing short of its gate: docs/scene-format.md).
+# Its step is the viscous one, 0.125 h^2 rho/eta_max, in nearly every step: CFL and c0 do
+# not set its cost, so spacing and the cap are the axes.
 GC=cases/granular_collapse_lajeunesse/scene.toml
 gc=(--vary time.end=0.6)
-$S sweep $GC "${gc[@]}" --vary discretisation.dx=0.00265,0.002 -o $OUT/gc_dx "${two[@]}"
+$S sweep $GC "${gc[@]}" --vary discretisation.dx=0.00265,0.0017666666666666666 -o $OUT/gc_dx "${two[@]}"
 $S sweep $GC "${gc[@]}" --vary discretisation.dx=0.00265 --vary "phase[0].eta_max=300.0,1000.0,3000.0" \
     -o $OUT/gc_eta_max "${two[@]}"
 $S sweep $GC "${gc[@]}" --vary discretisation.dx=0.00265 --vary physics.rheology_form=morris,stress \
     -o $OUT/gc_form "${two[@]}"
+# The same two axes for the mu(I) variant, the scene whose run-out is inside the band.
+GCM=cases/granular_collapse_lajeunesse/scene_mu_i.toml
+$S sweep $GCM "${gc[@]}" --vary discretisation.dx=0.00265,0.0017666666666666666 -o $OUT/gc_mu_i_dx "${two[@]}"
+$S sweep $GCM "${gc[@]}" --vary discretisation.dx=0.00265 --vary "phase[0].eta_max=300.0,1000.0,3000.0" \
+    -o $OUT/gc_mu_i_eta_max "${two[@]}"
 # Presets of the granular collapse: draft (cap 300 Pa s) and standard (the case's 1000)
-# are rows of gc_eta_max; fine is the l0/26.5 row of gc_dx.
-for s in gc_dx gc_eta_max; do cp $OUT/$s/pareto.png docs/figures/pareto_$s.png; done
+# are rows of gc_eta_max (gc_mu_i_eta_max); fine is the l0/30 row of gc_dx (gc_mu_i_dx).
+for s in gc_dx gc_eta_max gc_mu_i_dx gc_mu_i_eta_max; do cp $OUT/$s/pareto.png docs/figures/pareto_$s.png; done
 fi
 if [[ $only == all || $only == sediment || $only == landslide ]]; then
 # Submerged landslide (expect.toml: the water surface at 0.8 s against the dx = 0.01 m
