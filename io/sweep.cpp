@@ -121,6 +121,18 @@ std::string read_text(const fs::path& p) {
     return o.str();
 }
 
+/// The warnings a run printed (its log's lines that start with "warning: ", without that
+/// prefix): a geometry that a varied value changed, e.g. a spacing that leaves a gap at a
+/// gate, shows in the sweep's table rather than only in a log nobody opens.
+std::vector<std::string> log_warnings(const fs::path& log) {
+    std::vector<std::string> out;
+    std::ifstream in(log);
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind("warning: ", 0) == 0)
+            out.push_back(line.substr(9));
+    return out;
+}
+
 /// The value after "key": in a flat JSON object (summary.json, compare --json).
 std::optional<std::string> json_raw(const std::string& text, const std::string& key) {
     const std::string k = "\"" + key + "\"";
@@ -504,6 +516,7 @@ int run_sweep(const SweepOptions& o) {
                     for (std::size_t s = 1; s < c.commands.size(); ++s)
                         if (spawn_wait(c.commands[s], log) != 0)
                             c.metric_failed = true;
+                const std::size_t nw = log_warnings(log).size();
                 std::lock_guard lock(print);
                 std::cout << "sweep: " << c.name << " (" << k + 1 << "/" << cases.size() << ")";
                 for (const auto& s : c.sets)
@@ -511,6 +524,9 @@ int run_sweep(const SweepOptions& o) {
                 std::cout << ": exit " << c.run_exit << ", " << fmt(c.process_seconds, 3) << " s"
                           << (c.metric_failed ? ", metric failed (see logs/" + c.name + ".log)"
                                               : "")
+                          << (nw > 0 ? ", " + std::to_string(nw) + " warning(s) (see logs/" +
+                                           c.name + ".log and sweep.md)"
+                                     : "")
                           << std::endl;
             }
         };
@@ -705,6 +721,16 @@ int run_sweep(const SweepOptions& o) {
         }
         md << " " << (r.pareto ? "P" : "") << " |\n";
     }
+    // The runs' warnings (geometry, lost fluid), each run's in full: a row whose scene drew
+    // a warning may not be comparable with the others.
+    bool warned = false;
+    for (const Case& c : cases)
+        for (const std::string& w : log_warnings(out / "logs" / (c.name + ".log"))) {
+            if (!warned)
+                md << "\nWarnings in the runs' logs (logs/RUN.log):\n\n";
+            warned = true;
+            md << "- " << c.name << ": " << w << "\n";
+        }
     try {
         write_text_atomically(out / "sweep.csv", csv.str());
         write_text_atomically(out / "sweep.md", md.str());

@@ -54,6 +54,8 @@ assert any(r["pareto"] == "1" for r in rows)
 print("metrics", [r["error"] for r in rows])
 PY
     grep -q "| discretisation.dx |" "$s/sweep.md"
+    # Both spacings divide the tank (0.2 m x 0.1 m): no warning row.
+    if grep -q "Warnings in the runs' logs" "$s/sweep.md"; then echo "a warning row"; exit 1; fi
     cp "$s/sweep.csv" "$work/first.csv"
     "$bin" sweep "$scene" --vary discretisation.dx=0.01,0.005 -o "$s" --collect
     cmp "$s/sweep.csv" "$work/first.csv"
@@ -109,5 +111,13 @@ PY
     grep -q "^r000,20,interrupted by signal 2," "$work/int/sweep.csv" || { cat "$work/int/sweep.csv"; exit 1; }
     grep -q "^r002,22,missing," "$work/int/sweep.csv"
     [[ ! -e $work/int/runs/r002 ]] || { echo "a run started after the interrupt"; exit 1; }
+    # A varied value that draws a geometry warning (dx = 0.015 m does not divide the 0.2 m x
+    # 0.1 m water: its particles end short of the right wall and past the surface) shows in
+    # the sweep's output and under its table, named by run; the whole spacing does not.
+    "$bin" sweep "$scene" --vary discretisation.dx=0.01,0.015 -o "$work/warn" --threads 1 > "$work/warn.txt"
+    grep -q "r001 (2/2) discretisation.dx=0.015: exit 0, .* 2 warning(s)" "$work/warn.txt" || { cat "$work/warn.txt"; exit 1; }
+    grep -q "Warnings in the runs' logs" "$work/warn/sweep.md"
+    [[ $(grep -c "^- r001: .*spacings from the origin" "$work/warn/sweep.md") == 2 ]] || { cat "$work/warn/sweep.md"; exit 1; }
+    if grep -q "^- r000:" "$work/warn/sweep.md"; then echo "r000 warned"; exit 1; fi
     echo "sweep OK" ;;
 esac
