@@ -151,8 +151,9 @@ for name in archived:
 if archived:
     print("\n\\* Not re-run here, and **not comparable with the rows above**: measured on "
           "2026-12-18 (`scripts/granular_study.sh --finest`), before the Coulomb wall friction "
-          "of 2026-12-21 (docs/stability.md, \"Wall friction\"), which moved these two laws by "
-          "+0.21a and +0.26a at l0/20 and by +0.09a and +0.28a at l0/40, and with the earlier "
+          "of 2026-12-21 (docs/stability.md, \"Wall friction\"), which moved the mu0 = 1.5 "
+          "reading by +0.26a at l0/20 and +0.28a at l0/40, and mu(I) by +0.21a and +0.09a, "
+          "and with the earlier "
           "front measure, whose bed was a level through the lowest bead minus dx/2 (the current "
           "one, the bed at the walls' surface, moved L by at most 0.01a and H by -0.02 to "
           "-0.03 h0).")
