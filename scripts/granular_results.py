@@ -118,6 +118,9 @@ print("| run | dx [mm] | friction law | mu0 [Pa s] | m [s] | eta_max [Pa s] | ph
 print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for run in sorted(glob.glob(f"{out}/*/")):
     name = os.path.basename(run.rstrip("/"))
+    if not os.path.exists(f"{run}/summary.json"):  # a run still going, or killed: not a row
+        print(f"granular_results: {run} has no summary.json, left out", file=sys.stderr)
+        continue
     fr = rows(f"{run}/front.csv")
     s = json.load(open(f"{run}/summary.json"))
     scene = tomllib.load(open(f"{run}/scene.resolved.toml", "rb"))

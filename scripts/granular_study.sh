@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # The granular-collapse study of cases/granular_collapse_lajeunesse/README.md: the case at
-# two resolutions and its sensitivity to mu0, m, eta_max, phi, the viscous form, the pair
-# mean and the gate speed (coarse), the mu(I) variant (scene_mu_i.toml) at both resolutions, then results.md
-# and the static-core figure. --reuse keeps run folders that already hold a summary.json.
-# About 35 minutes on 2 quiet cores without --reuse (2026-12-18: the l0/40 runs 5-8 min each,
-# the coarse ones 0.5-2.5; up to 3x that under load); --no-fine skips the l0/40 runs.
+# three spacings (l0/20, l0/30, l0/40) and its sensitivity to mu0, m, eta_max, phi, the
+# viscous form, the pair mean and the gate speed (l0/20), the mu(I) variant
+# (scene_mu_i.toml) at the same three spacings, then results.md and the static-core figure.
+# --reuse keeps run folders that already hold a summary.json.
+# About 45 minutes on 2 quiet cores without --reuse (2026-12-21: the l0/40 runs 5-8 min
+# each, the l0/30 ones 2.5, the l0/20 ones 0.5-2.5; up to 3x that under load); --no-fine
+# skips the l0/30 and l0/40 runs.
 # --finest adds the mu(I) variant and the mu0 = 1.5 reading at l0/80 (3,840 bead particles)
 # to 0.4 s (the l0/40 deposits are at rest by 0.35 s; their fronts move < 0.03 mm after
 # 0.4 s): 103 and 119 min when the two shared 2 cores (2026-12-18); alone, the mu(I) run
@@ -50,20 +52,30 @@ for v in 0.5 2 4; do
 done
 if [[ $fine == yes ]]; then
     run fine --set time.end=0.5
-    # The other reading of the paper's ambiguous mu0 ("0.1/5"), at the fine spacing too:
-    # with it the method's own law lands in the published band (README).
+    # The other reading of the paper's ambiguous mu0 ("0.1/5"), at the fine spacing too
+    # (README: it runs out less than the 0.15 reading, but past the band at both spacings).
     run fine_mu0_1.5 --set time.end=0.5 --set "phase[0].mu0=1.5"
     scene=$SCENE_MU_I run fine_mu_i --set time.end=0.5
-    # The stress form of the viscous term, inside the band at l0/20: does it converge?
+    # The stress form of the viscous term, the closest of the method's variants at l0/20:
+    # does it converge?
     run fine_stress --set time.end=0.5 --set physics.rheology_form=stress
+    # A spacing between l0/20 and l0/40 for the method's law and mu(I): l0/30, whole numbers
+    # of spacings across the column (18 rows), so the column meets its gate as at the
+    # others (docs/scene-format.md, "[[fluid]]": a spacing that does not divide l0 leaves a
+    # gap at the gate, which moved mu(I)'s run-out by 0.26a at l0/26.5).
+    mid_dx=(--set discretisation.dx=0.0017666666666666666 --set time.end=0.5)
+    run mid "${mid_dx[@]}"
+    scene=$SCENE_MU_I run mid_mu_i "${mid_dx[@]}"
 fi
 if [[ $finest == yes ]]; then
-    # A third spacing for the two laws inside the band at l0/20 and l0/40: do they converge?
+    # A fourth spacing for mu(I), inside the band at l0/20, l0/30 and l0/40, and for the
+    # method's law at the mu0 = 1.5 reading, the closer of its two readings: do they converge?
     finest_dx=(--set discretisation.dx=0.0006625 --set time.end=0.4)
     scene=$SCENE_MU_I run finest_mu_i "${finest_dx[@]}"
     run finest_mu0_1.5 "${finest_dx[@]}" --set "phase[0].mu0=1.5"
 fi
 for r in "$OUT"/*/; do
+    [[ -f $r/summary.json ]] || continue # a run still going (or killed): not measured
     $BIN/sedisph-post -q front "$r" --phase beads -o "$r/front.csv"
 done
 # Free-surface profiles of the coarse run at several times (the paper compares profiles).
