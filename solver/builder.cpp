@@ -296,7 +296,7 @@ BuiltScene build_particles(const SceneSpec& scene) {
         // past it. A wall or gate on that edge then starts up to a spacing from the fluid
         // instead of dx/2, and the fluid slumps into the gap before anything else moves (a
         // granular column at a spacing that does not divide its width ran out 15 % further:
-        // docs/scene-format.md, "Fluid regions"). An edge shared with another region is not
+        // docs/scene-format.md, "[[fluid]]"). An edge shared with another region is not
         // one: the two interlock on the common lattice.
         const std::size_t nc = reg.polygon.size();
         for (std::size_t c = 0; c < nc; ++c) {
