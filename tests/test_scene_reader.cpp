@@ -284,13 +284,14 @@ TEST_CASE("a region edge off the lattice is reported with the gap its particles 
     // under the quarter-spacing threshold). The gap is checked against the particles built.
     const std::string path =
         (fs::path(SEDISPH_SOURCE_DIR) / "cases/granular_collapse_lajeunesse/scene.toml").string();
-    const auto lattice_warnings = [&](const std::vector<std::string>& sets, double& x_end,
-                                      double& y_end) {
+    double x_start = 0, x_end = 0, y_end = 0; // the built particles' cells
+    const auto lattice_warnings = [&](const std::vector<std::string>& sets) {
         const io::LoadedScene scene = io::read_scene(path, sets);
         const BuiltScene b = io::build_checked(scene);
-        x_end = y_end = -1;
+        x_start = 1, x_end = y_end = -1;
         for (std::size_t i = 0; i < b.particles.size(); ++i)
             if (b.particles.kind[i] == Kind::fluid) {
+                x_start = std::min(x_start, double(b.particles.x[i]) - 0.5 * scene.spec.dx);
                 x_end = std::max(x_end, double(b.particles.x[i]) + 0.5 * scene.spec.dx);
                 y_end = std::max(y_end, double(b.particles.y[i]) + 0.5 * scene.spec.dx);
             }
@@ -300,10 +301,9 @@ TEST_CASE("a region edge off the lattice is reported with the gap its particles 
                 out.push_back(m);
         return out;
     };
-    double x_end = 0, y_end = 0;
-    CHECK(lattice_warnings({"discretisation.dx=0.00265"}, x_end, y_end).empty());
+    CHECK(lattice_warnings({"discretisation.dx=0.00265"}).empty());
     CHECK(x_end == Approx(0.053).epsilon(1e-9));
-    const auto w = lattice_warnings({"discretisation.dx=0.002"}, x_end, y_end);
+    const auto w = lattice_warnings({"discretisation.dx=0.002"});
     REQUIRE(w.size() == 1);
     CHECK(w[0].find("fluid[0].box_min/box_max: its edge x = 0.053 m is 26.5 spacings from the "
                     "origin: the lattice (nodes at (i + 1/2) dx) ends 0.001 m (0.5 dx) short of "
@@ -312,20 +312,13 @@ TEST_CASE("a region edge off the lattice is reported with the gap its particles 
     CHECK(x_end == Approx(0.052).epsilon(1e-9)); // 0.001 m short, as reported
     CHECK(y_end == Approx(0.032).epsilon(1e-9)); // 0.2 mm past h0: not reported
     // A left edge on a node (0.5 spacings): the node is the region's, the cells reach past.
-    const auto left =
-        lattice_warnings({"discretisation.dx=0.002", "fluid[0].box_min=[0.001,0.0]"}, x_end, y_end);
+    const auto left = lattice_warnings({"discretisation.dx=0.002", "fluid[0].box_min=[0.001,0.0]"});
     REQUIRE(left.size() == 2);
     CHECK(std::any_of(left.begin(), left.end(), [](const std::string& m) {
         return m.find("its edge x = 0.001 m is 0.5 spacings from the origin: the lattice (nodes "
                       "at (i + 1/2) dx) ends 0.001 m (0.5 dx) past it") != std::string::npos;
     }));
-    const BuiltScene b = io::build_checked(
-        io::read_scene(path, {"discretisation.dx=0.002", "fluid[0].box_min=[0.001,0.0]"}));
-    double x_min = 1;
-    for (std::size_t i = 0; i < b.particles.size(); ++i)
-        if (b.particles.kind[i] == Kind::fluid)
-            x_min = std::min(x_min, double(b.particles.x[i]) - 0.001);
-    CHECK(x_min == Approx(0.0).margin(1e-12)); // cells from 0, 0.001 m past the edge
+    CHECK(x_start == Approx(0.0).margin(1e-12)); // cells from 0, 0.001 m past the edge
     // Edges shared by two regions interlock on the common lattice: not reported (the
     // Heinrich wedge's vertical face, x = 0.75 m, is 37.5 spacings at dx = 0.02 m).
     const io::LoadedScene heinrich = io::read_scene(
