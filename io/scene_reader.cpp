@@ -684,7 +684,7 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
         if (s.boundary == BoundaryKind::repulsive && b.has("wall_density"))
             b.fail("wall_density", "applies to dynamic walls only (boundary.type = \"dynamic\")");
         s.wall_continuity =
-            b.choice("wall_continuity", wall_continuity_names, WallContinuity::particle);
+            b.choice("wall_continuity", wall_continuity_names, WallContinuity::wall_line);
         if (b.has("wall_continuity") &&
             (s.boundary != BoundaryKind::dynamic || s.wall_density != WallDensity::extrapolated))
             b.fail("wall_continuity", "applies to mDBC walls only (boundary.type = \"dynamic\" "

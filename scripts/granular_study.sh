@@ -17,21 +17,21 @@
 #   scripts/granular_study.sh [--reuse] [--no-fine] [--finest]
 # BIN=DIR takes sedisph and sedisph-post from DIR (default build/bin), e.g. a copy, so that
 # rebuilding during the hour-long runs does not swap the binary under them.
-# WALLS=wall_line runs the whole study with boundary.wall_continuity = "wall_line" (the mDBC
-# walls that keep front beads out of the bed, docs/stability.md) into runs/granular_wall_line,
-# and writes results_wall_line.md and figures named *_wall_line.png instead.
+# WALLS=particle runs the whole study with boundary.wall_continuity = "particle" (the earlier
+# mDBC continuity, under which front beads sink into the bed: docs/stability.md) into
+# runs/granular_particle, and writes results_particle.md and figures named *_particle.png.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=${BIN:-build/bin}
 SCENE=cases/granular_collapse_lajeunesse/scene.toml
 SCENE_MU_I=cases/granular_collapse_lajeunesse/scene_mu_i.toml
 OUT=runs/granular
-WALLS=${WALLS:-particle}
+WALLS=${WALLS:-wall_line}
 walls_set=() suffix=""
 case $WALLS in
-particle) ;;
-wall_line) OUT=runs/granular_wall_line walls_set=(--set boundary.wall_continuity=wall_line) suffix=_wall_line ;;
-*) echo "WALLS must be particle or wall_line" >&2; exit 2 ;;
+wall_line) ;;
+particle) OUT=runs/granular_particle walls_set=(--set boundary.wall_continuity=particle) suffix=_particle ;;
+*) echo "WALLS must be wall_line or particle" >&2; exit 2 ;;
 esac
 reuse="" fine=yes finest=no
 for a in "$@"; do
@@ -59,6 +59,10 @@ run coarse_phi30 "${coarse[@]}" --set "phase[0].friction_angle=30.0"
 run coarse_arithmetic "${coarse[@]}" --set physics.viscosity_average=arithmetic
 scene=$SCENE_MU_I run coarse_mu_i "${coarse[@]}"
 scene=$SCENE_MU_I run coarse_mu_i_arithmetic "${coarse[@]}" --set physics.viscosity_average=arithmetic
+# mu(I) with Jop et al.'s own glass beads' mu_s = 0.38, mu_2 = 0.64 in place of tan 22 deg
+# (README, "mu_s"), here and at l0/30 and l0/40.
+jop=(--set "phase[0].mu_s=0.38" --set "phase[0].mu_2=0.64")
+scene=$SCENE_MU_I run coarse_mu_i_jop "${coarse[@]}" "${jop[@]}"
 # The gate speed (the case's 1 m/s is a choice: the experiments lift the gate in a fraction
 # of t*): half, twice and four times, for the method's law and for mu(I).
 for v in 0.5 2 4; do
@@ -76,6 +80,7 @@ if [[ $fine == yes ]]; then
     run fine_mu0_1.5 --set time.end=0.5 --set "phase[0].mu0=1.5"
     scene=$SCENE_MU_I run fine_mu_i --set time.end=0.5
     scene=$SCENE_MU_I run fine_mu_i_gate_friction --set time.end=0.5 "${gate_friction[@]}"
+    scene=$SCENE_MU_I run fine_mu_i_jop --set time.end=0.5 "${jop[@]}"
     # The stress form of the viscous term, the closest of the method's variants at l0/20:
     # does it converge?
     run fine_stress --set time.end=0.5 --set physics.rheology_form=stress
@@ -87,10 +92,12 @@ if [[ $fine == yes ]]; then
     run mid "${mid_dx[@]}"
     scene=$SCENE_MU_I run mid_mu_i "${mid_dx[@]}"
     scene=$SCENE_MU_I run mid_mu_i_gate_friction "${mid_dx[@]}" "${gate_friction[@]}"
+    scene=$SCENE_MU_I run mid_mu_i_jop "${mid_dx[@]}" "${jop[@]}"
 fi
 if [[ $finest == yes ]]; then
-    # A fourth spacing for mu(I), inside the band at l0/20, l0/30 and l0/40, and for the
-    # method's law at the mu0 = 1.5 reading, the closer of its two readings: do they converge?
+    # A fourth spacing for mu(I), inside the band at l0/20, l0/30 and l0/40 (its edge moving
+    # out by 0.1a per step), and for the method's law at the mu0 = 1.5 reading, the closer of
+    # its two readings: do they converge? (Last run with the walls and mu_s before 2026-12-24.)
     finest_dx=(--set discretisation.dx=0.0006625 --set time.end=0.4)
     scene=$SCENE_MU_I run finest_mu_i "${finest_dx[@]}"
     scene=$SCENE_MU_I run finest_mu_i_gate_friction "${finest_dx[@]}" "${gate_friction[@]}"

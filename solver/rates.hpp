@@ -68,7 +68,7 @@ SEDISPH_INLINE real no_slip_factor(const Particles& P, std::size_t j, real dx, r
 /// particle's own velocity ("particle", the default) the normal velocity gradient is
 /// underestimated by 1/beta, and a particle that loses fluid neighbours at a layer's thin
 /// edge sinks below the wall line until the wall's kernel mass replaces theirs
-/// (docs/stability.md, "Known limitation: front beads that end below the wall line").
+/// (docs/stability.md, "Front beads that sank below the wall line").
 /// Free-slip walls too: no penetration is not a viscous condition.
 SEDISPH_INLINE real wall_normal_continuity(const Particles& P, std::size_t j, real dx, real dy,
                                            real dvx, real dvy) {
@@ -460,8 +460,7 @@ struct RatesLoop {
         const RepulsiveWallMonaghanKos1999 wall{2 * h, ctx.wall_spacing, sc.repulsive_k,
                                                 ctx.inv_2g_hswl};
         const bool volume_continuity = Multi || sc.continuity == ContinuityForm::volume;
-        const bool wall_line = Dynamic && sc.wall_density == WallDensity::extrapolated &&
-                               sc.wall_continuity == WallContinuity::wall_line;
+        const bool wall_line = Dynamic && sc.wall_line_continuity();
 
         const bool dynamic = Dynamic;
         const auto sorted = grid.sorted();
@@ -605,8 +604,7 @@ struct RatesLoop {
         // A runtime choice, not a template parameter: one predictable branch per pair
         // (measured: no cost) against twice the registry's instantiations.
         const bool volume_continuity = Multi || sc.continuity == ContinuityForm::volume;
-        const bool wall_line = dynamic && sc.wall_density == WallDensity::extrapolated &&
-                               sc.wall_continuity == WallContinuity::wall_line;
+        const bool wall_line = dynamic && sc.wall_line_continuity();
 
         parallel_for_each(n, [&](std::size_t i) {
             out.ax[i] = out.ay[i] = out.drho[i] = out.max_mu[i] = 0;

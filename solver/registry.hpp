@@ -73,10 +73,12 @@ inline constexpr std::array wall_density_names{
 inline constexpr std::array wall_continuity_names{
     NameEntry<WallContinuity>{"particle", WallContinuity::particle,
                               "the wall particle's own velocity: the normal relative velocity "
-                              "vanishes at the wall particle; default"},
+                              "vanishes at the wall particle (lets a layer's thin edge sink "
+                              "below the wall line: docs/stability.md)"},
     NameEntry<WallContinuity>{"wall_line", WallContinuity::wall_line,
                               "the normal relative velocity extrapolated to vanish at the wall "
-                              "line, beta = min(3, 1 + d_j/d_i) as for no-slip (mDBC walls only)"},
+                              "line, beta = min(3, 1 + d_j/d_i) as for no-slip (mDBC walls only); "
+                              "default"},
 };
 
 inline constexpr std::array motion_names{

@@ -147,8 +147,9 @@ struct SceneSpec {
     int wall_layers = 0;   // dynamic walls: layers of particles; 0: enough to cover 2h
     WallDensity wall_density = WallDensity::continuity; // dynamic walls only
     // mDBC walls: the fluid's continuity term with a wall particle takes the normal relative
-    // velocity as vanishing at the wall particle (particle) or at the wall line (wall_line).
-    WallContinuity wall_continuity = WallContinuity::particle;
+    // velocity as vanishing at the wall line (wall_line, no penetration) or at the wall
+    // particle (particle, the earlier formulation: docs/stability.md).
+    WallContinuity wall_continuity = WallContinuity::wall_line;
     real still_water_level = std::numeric_limits<real>::quiet_NaN(); // repulsive: auto if NaN
     real repulsive_k = 20; // velocity factor of eps(u_perp), SPHysics guide value
     // Repulsive walls: scale the force with the wall particle's depth, eps(z) (SPHysics,
@@ -165,6 +166,16 @@ struct SceneSpec {
     bool compress = true;
 
     real h() const { return h_over_dx * dx; }
+    /// mDBC walls: dynamic wall particles whose density and pressure are extrapolated from
+    /// the fluid (English et al. 2022), not integrated by their own continuity equation.
+    bool mdbc() const {
+        return boundary == BoundaryKind::dynamic && wall_density == WallDensity::extrapolated;
+    }
+    /// mDBC walls whose continuity term with the fluid puts the zero normal velocity at the
+    /// wall line (solver/rates.hpp, `wall_normal_continuity`).
+    bool wall_line_continuity() const {
+        return mdbc() && wall_continuity == WallContinuity::wall_line;
+    }
     /// Two or more phases fill the fluid regions: the two-phase loop (interface term,
     /// mixture viscosity, concentration) runs. A single-phase scene never pays for it.
     bool multiphase() const {

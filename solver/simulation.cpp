@@ -42,8 +42,7 @@ Simulation::Simulation(SceneSpec scene)
     ctx_.grid = &grid_;
     ctx_.scene = &scene_;
     ctx_.h = scene_.h();
-    mdbc_ = scene_.boundary == BoundaryKind::dynamic &&
-            scene_.wall_density == WallDensity::extrapolated;
+    mdbc_ = scene_.mdbc();
     ctx_.eta2 = real(0.01) * ctx_.h * ctx_.h;
     ctx_.support = 2 * ctx_.h;
     ctx_.wall_spacing = built_.wall_spacing;
@@ -163,7 +162,7 @@ std::vector<std::string> Simulation::active_terms() const {
     if (!scene_.motions.empty())
         t.emplace_back("moving_walls");
     if (mdbc_)
-        t.emplace_back(scene_.wall_continuity == WallContinuity::wall_line
+        t.emplace_back(scene_.wall_line_continuity()
                            ? "wall_density_extrapolated_wall_line_continuity"
                            : "wall_density_extrapolated");
     return t;

@@ -90,13 +90,13 @@ add_test(NAME "cli: compare --case runs a case's expect.toml comparisons"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_case.sh $<TARGET_FILE:sedisph>
                  $<TARGET_FILE:sedisph-post> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_case)
 
-# mDBC walls with boundary.wall_continuity = "wall_line": a sliding block's thin edge stays
-# out of the wall (docs/stability.md, "Known limitation: front beads ...").
-add_test(NAME "regression: mDBC walls with wall_continuity = wall_line keep a sliding block's thin edge out of the wall"
+# mDBC walls (boundary.wall_continuity = "wall_line", the default): a sliding block's thin
+# edge stays out of the wall (docs/stability.md, "Front beads that sank below the wall line").
+add_test(NAME "regression: mDBC walls keep a sliding block's thin edge out of the wall"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/wall_line_continuity.sh
                  $<TARGET_FILE:sedisph> ${CMAKE_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/wall_line_continuity)
-set_tests_properties("regression: mDBC walls with wall_continuity = wall_line keep a sliding block's thin edge out of the wall"
+set_tests_properties("regression: mDBC walls keep a sliding block's thin edge out of the wall"
                      PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED" TIMEOUT 600)
 
 # The granular collapse with mu(I) and mDBC walls lands in the published run-out band.

@@ -127,7 +127,7 @@ TEST_CASE("pair-once and gather loops agree for rheology and two phases",
             GENERATE(std::vector<std::string>{},
                      std::vector<std::string>{"physics.rheology_form=\"stress\"",
                                               "physics.viscosity_average=\"arithmetic\""},
-                     std::vector<std::string>{"boundary.wall_continuity=\"wall_line\""});
+                     std::vector<std::string>{"boundary.wall_continuity=\"particle\""});
         CAPTURE(variant);
         std::vector<std::string> sets = {"discretisation.dx=0.00265", "time.end=0.01",
                                          "time.output_interval=0.01"};

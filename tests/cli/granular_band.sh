@@ -4,15 +4,13 @@
 # run-out is inside the published band, (L - l0)/l0 = 1.2a-1.8a (sedisph-post compare
 # --case: within the band's half-width of its centre, expect.toml), and the top of the
 # column at the back wall is not lowered by more than 1.5 spacings (experiments: H = h0
-# for a < 0.65). Measured with Coulomb wall friction (2026-12-21): 1.70a, H = 0.886 h0 at
-# l0/20 and 1.68a, H = 0.951 h0 at l0/40: the top is lowered by 1.37 and 1.18 spacings, an
-# error of the spacing's order that halves in h0 with each halving of dx, so the bound is
-# in spacings (1.5 dx = 0.125 h0 here). With the case's default walls
-# (boundary.wall_continuity = "particle"), under which one to four front beads sink up to
-# 0.4 dx into the bed; with "wall_line", which keeps them out, the same run gives 1.96a and
-# this test fails (docs/stability.md, "Known limitation: front beads that end below the
-# wall line"): it guards the documented default's result, not the band as a fact of the
-# model.
+# for a < 0.65). Measured (2026-12-24: walls that keep the front beads out of the bed,
+# boundary.wall_continuity = "wall_line", and mu_s = tan 22 deg, the beads' phi): 1.58a,
+# H = 0.936 h0 at l0/20 and 1.78a, H = 0.971 h0 at l0/40: the top is lowered by 0.77 and
+# 0.70 spacings, an error of the spacing's order, so the bound is in spacings (1.5 dx =
+# 0.125 h0 here). What the band asks of the model is mostly mu_s: with Jop et al.'s
+# mu_s = 0.38 (6 % less) the same run gives 1.96a and this test fails
+# (cases/granular_collapse_lajeunesse/README.md, "mu_s").
 set -euo pipefail
 bin=$1 post=$2 src=$3 work=$4
 rm -rf "$work" && mkdir -p "$work"

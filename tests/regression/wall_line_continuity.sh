@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
-# ctest "regression: mDBC walls with wall_continuity = wall_line keep a sliding block's thin
-# edge out of the wall": the 44-bead block of docs/stability.md, setup (a) (the mu(I)
-# granular scene at dx = 2.5 mm, its geometry replaced by --set: a 45-degree slope onto a
-# bed, the block released near its top), run to 0.5 s with
-# boundary.wall_continuity = "wall_line". Asserted: over every frame, no bead centre is
-# below the wall line (signed distance from the slope-and-bed polyline > 0). A bead resting
-# on a wall sits at 0.5 dx; measured with wall_line: lowest +0.24 dx (2026-12-24); with the
-# default "particle" the same block goes to -0.36 dx, the known limitation this option is
-# for. The threshold is the wall line itself: a centre below it is inside the wall's
-# particles' half-row, which no physical reading allows.
+# ctest "regression: mDBC walls keep a sliding block's thin edge out of the wall": the
+# 44-bead block of docs/stability.md, setup (a) (the mu(I) granular scene at dx = 2.5 mm,
+# its geometry replaced by --set: a 45-degree slope onto a bed, the block released near its
+# top), run to 0.5 s with the default boundary.wall_continuity ("wall_line"). Asserted: over
+# every frame, no bead centre is below the wall line (signed distance from the
+# slope-and-bed polyline > 0). A bead resting on a wall sits at 0.5 dx; measured: lowest
+# +0.24 dx (2026-12-24, mu_s = 0.38), +0.225 dx with the case's mu_s = 0.404; with
+# wall_continuity = "particle", the earlier formulation, the same block goes to -0.36 dx
+# (-0.47 dx with mu_s = 0.404), the known limitation the default is for. The threshold is
+# the wall line itself: a centre below it is inside the wall's particles' half-row, which
+# no physical reading allows.
 # Usage: wall_line_continuity.sh SEDISPH SOURCE_DIR WORK_DIR
 set -euo pipefail
 SEDISPH=$1
@@ -27,7 +28,6 @@ mkdir -p "$WORK"
     --set "wall[0].points=[[0.0, 0.1], [0.1, 0.0], [0.29, 0.0]]" \
     --set "wall[1].points=[[0.289, 0.0], [0.289, 0.045]]" \
     --set "fluid[0].box_min=[0.0, 0.08]" --set "fluid[0].box_max=[0.025, 0.1]" \
-    --set boundary.wall_continuity=wall_line \
     --set 'output.fields=["velocity","pressure","density","mass","kind","id"]'
 PYTHONPATH="$SRC/scripts" $PY - "$WORK/run" << 'PY'
 import sys
