@@ -346,9 +346,16 @@ Measured on 2026-12-15 at `7634e29` (same machine, runs side by side, `--threads
 | submerged landslide, dx = 0.04 m, 4 s | 99th-percentile gravel x at 4 s; peak mean gravel speed | 2.95 m; 0.99 m/s | 2.83 m; 0.73 m/s |
 | Martin & Moyce dam break, a/20 and a/40 (measured at `a41cd31`) | max relative error of the front Z over Martin & Moyce's points | 14.0 %, 16.6 % | 13.7 %, 16.4 % |
 
-(The granular rows are from before the Coulomb wall friction of 2026-12-21, docs/stability.md
-"Wall friction"; with it and mDBC the method's law gives 2.10a, 2.52a and mu(I) 1.70a, 1.68a,
-the case's README.)
+(The mDBC column is with the walls' continuity term of then, `boundary.wall_continuity =
+"particle"`, and the granular rows are from before the Coulomb wall friction of 2026-12-21,
+docs/stability.md "Wall friction". With both changes, i.e. the default since 2026-12-24,
+`wall_line` (docs/stability.md, "Front beads that sank below the wall line"), the method's
+law gives 2.32a, 2.71a and mu(I) (now with mu_s = tan 22 deg) 1.65a, 1.68a (the case's
+README), and the Lobovsky fluid at H/30 stays 0.47-0.54 dx from the downstream wall line
+from t* = 4.5 to 7.1 (0.72 dx at 3.5, just after the impact) and 0.40-0.46 dx above the bed
+next to it, against 0.46-0.54 and 0.24-0.38 dx with `particle`: `scripts/lobovsky_pressure.py`'s
+`wall_gap` on two runs to 1.25 s with frames every 0.01 s. `wall_line` keeps the fluid off
+the bed's half-row of wall particles.)
 
 The still tank is unchanged. Wherever the flow hits or runs along a wall the continuity
 walls hold the fluid ~1.2 spacings further off than the lattice (a gap that lowers the

@@ -62,19 +62,28 @@ SEDISPH_INLINE real no_slip_factor(const Particles& P, std::size_t j, real dx, r
 /// `boundary.wall_continuity = "wall_line"` (mDBC walls only): what the fluid particle's
 /// continuity term with wall particle j adds to v_ij . r_ij when the normal velocity, like
 /// the no-slip velocity above, is taken to vanish at the wall line rather than at the wall
-/// particle (no penetration): the normal part of v_ij times (beta - 1), the same beta. An
-/// mDBC wall's pressure is the fluid's own, extrapolated, so the fluid particle's
-/// compression by this term is what resists its approach to the wall; with the wall
-/// particle's own velocity ("particle", the default) the normal velocity gradient is
-/// underestimated by 1/beta, and a particle that loses fluid neighbours at a layer's thin
-/// edge sinks below the wall line until the wall's kernel mass replaces theirs
-/// (docs/stability.md, "Front beads that sank below the wall line").
+/// particle (no penetration): the normal part of v_ij times (beta - 1), the same beta, for
+/// a fluid particle closer to the wall line than `rest`, dx/2, where a particle resting on
+/// the wall sits; beyond it nothing. An mDBC wall's pressure is the fluid's own,
+/// extrapolated, so the fluid particle's compression by this term is what resists its
+/// approach to the wall; with the wall particle's own velocity ("particle") the normal
+/// velocity gradient is underestimated by 1/beta, and a particle that loses fluid
+/// neighbours at a layer's thin edge sinks below the wall line until the wall's kernel mass
+/// replaces theirs (docs/stability.md, "Front beads that sank below the wall line"). Inside
+/// dx/2 only: applied at every distance, the term also compressed every particle that
+/// arrived at a wall from further off, which then stood off it (0.6-0.8 dx after the
+/// Lobovsky impact) and, under water, pressed a slide onto its slope (the same section).
 /// Free-slip walls too: no penetration is not a viscous condition.
 SEDISPH_INLINE real wall_normal_continuity(const Particles& P, std::size_t j, real dx, real dy,
-                                           real dvx, real dvy) {
+                                           real dvx, real dvy, real rest) {
     const std::size_t w = P.wall_index(j);
     const real nx = P.walls.nx[w], ny = P.walls.ny[w];
-    return (no_slip_factor(P, j, dx, dy) - 1) * (dvx * nx + dvy * ny) * (dx * nx + dy * ny);
+    const real d_j = P.walls.wall_dist[w];
+    const real d_i = dx * nx + dy * ny - d_j;
+    if (d_i >= rest)
+        return 0;
+    const real beta = d_i > 0 ? std::min<real>(3, 1 + d_j / d_i) : 3;
+    return (beta - 1) * (dvx * nx + dvy * ny) * (dx * nx + dy * ny);
 }
 
 template <Kernel K, class Viscosity, bool Sps, class Diffusion, BoundaryKind Boundary,
@@ -461,6 +470,7 @@ struct RatesLoop {
                                                 ctx.inv_2g_hswl};
         const bool volume_continuity = Multi || sc.continuity == ContinuityForm::volume;
         const bool wall_line = Dynamic && sc.wall_line_continuity();
+        const real rest = sc.dx / 2; // wall_normal_continuity acts inside this
 
         const bool dynamic = Dynamic;
         const auto sorted = grid.sorted();
@@ -526,7 +536,7 @@ struct RatesLoop {
                 q.rho_j = rho_j;
                 real vdotg = q.F * vr; // v_ij . grad_i W_ij
                 if (wall_line && fluid_i && wall_j)
-                    vdotg += q.F * wall_normal_continuity(P, j, dx, dy, q.dvx, q.dvy);
+                    vdotg += q.F * wall_normal_continuity(P, j, dx, dy, q.dvx, q.dvy, rest);
                 if (volume_continuity)
                     acc.drho += rho_i * (q.m_j * q.inv_rho_j) * vdotg;
                 else
@@ -605,6 +615,7 @@ struct RatesLoop {
         // (measured: no cost) against twice the registry's instantiations.
         const bool volume_continuity = Multi || sc.continuity == ContinuityForm::volume;
         const bool wall_line = dynamic && sc.wall_line_continuity();
+        const real rest = sc.dx / 2; // wall_normal_continuity acts inside this
 
         parallel_for_each(n, [&](std::size_t i) {
             out.ax[i] = out.ay[i] = out.drho[i] = out.max_mu[i] = 0;
@@ -704,9 +715,10 @@ struct RatesLoop {
                 real vdotg_i = vdotg, vdotg_j = vdotg;
                 if (wall_line && fluid_i != fluid_j) {
                     if (fluid_i)
-                        vdotg_i += q.F * wall_normal_continuity(P, j, dx, dy, q.dvx, q.dvy);
+                        vdotg_i += q.F * wall_normal_continuity(P, j, dx, dy, q.dvx, q.dvy, rest);
                     else
-                        vdotg_j += q.F * wall_normal_continuity(P, i, -dx, -dy, -q.dvx, -q.dvy);
+                        vdotg_j +=
+                            q.F * wall_normal_continuity(P, i, -dx, -dy, -q.dvx, -q.dvy, rest);
                 }
                 real drho_j;
                 if (volume_continuity) {

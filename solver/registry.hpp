@@ -76,9 +76,9 @@ inline constexpr std::array wall_continuity_names{
                               "vanishes at the wall particle (lets a layer's thin edge sink "
                               "below the wall line: docs/stability.md)"},
     NameEntry<WallContinuity>{"wall_line", WallContinuity::wall_line,
-                              "the normal relative velocity extrapolated to vanish at the wall "
-                              "line, beta = min(3, 1 + d_j/d_i) as for no-slip (mDBC walls only); "
-                              "default"},
+                              "within dx/2 of the wall line, the normal relative velocity "
+                              "extrapolated to vanish at it, beta = min(3, 1 + d_j/d_i) as for "
+                              "no-slip (mDBC walls only); default"},
 };
 
 inline constexpr std::array motion_names{

@@ -5,12 +5,12 @@
 # --case: within the band's half-width of its centre, expect.toml), and the top of the
 # column at the back wall is not lowered by more than 1.5 spacings (experiments: H = h0
 # for a < 0.65). Measured (2026-12-24: walls that keep the front beads out of the bed,
-# boundary.wall_continuity = "wall_line", and mu_s = tan 22 deg, the beads' phi): 1.58a,
-# H = 0.936 h0 at l0/20 and 1.78a, H = 0.971 h0 at l0/40: the top is lowered by 0.77 and
-# 0.70 spacings, an error of the spacing's order, so the bound is in spacings (1.5 dx =
-# 0.125 h0 here). What the band asks of the model is mostly mu_s: with Jop et al.'s
-# mu_s = 0.38 (6 % less) the same run gives 1.96a and this test fails
-# (cases/granular_collapse_lajeunesse/README.md, "mu_s").
+# boundary.wall_continuity = "wall_line", and mu_s = tan 22 deg, the beads' phi): 1.65a,
+# H = 0.920 h0 at l0/20, 1.69a at l0/30 and 1.68a, H = 0.970 h0 at l0/40: the top is
+# lowered by 0.96 and 0.72 spacings, an error of the spacing's order, so the bound is in
+# spacings (1.5 dx = 0.125 h0 here). The band's lower edge is 0.45a below, its upper edge
+# 0.15a above. How much of this is mu_s: with Jop et al.'s mu_s = 0.38 (6 % less) the run
+# gives 1.74a here and 1.90a at l0/30 (cases/granular_collapse_lajeunesse/README.md, "mu_s").
 set -euo pipefail
 bin=$1 post=$2 src=$3 work=$4
 rm -rf "$work" && mkdir -p "$work"

@@ -5,11 +5,11 @@
 # top), run to 0.5 s with the default boundary.wall_continuity ("wall_line"). Asserted: over
 # every frame, no bead centre is below the wall line (signed distance from the
 # slope-and-bed polyline > 0). A bead resting on a wall sits at 0.5 dx; measured: lowest
-# +0.24 dx (2026-12-24, mu_s = 0.38), +0.225 dx with the case's mu_s = 0.404; with
-# wall_continuity = "particle", the earlier formulation, the same block goes to -0.36 dx
-# (-0.47 dx with mu_s = 0.404), the known limitation the default is for. The threshold is
-# the wall line itself: a centre below it is inside the wall's particles' half-row, which
-# no physical reading allows.
+# +0.132 dx (2026-12-24, the case's mu_s = 0.404; +0.225 dx when the wall_line term acted at
+# every distance, not only inside dx/2); with wall_continuity = "particle", the earlier
+# formulation, the same block goes to -0.47 dx (-0.36 dx with mu_s = 0.38), the known
+# limitation the default is for. The threshold is the wall line itself: a centre below it
+# is inside the wall's particles' half-row, which no physical reading allows.
 # Usage: wall_line_continuity.sh SEDISPH SOURCE_DIR WORK_DIR
 set -euo pipefail
 SEDISPH=$1
