@@ -10,7 +10,7 @@
 # About 40 minutes on 2 cores (22 runs of ~45 s and two of ~8 min at dx = 0.01 m).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-BIN=build/bin
+BIN=${BIN:-build/bin} # BIN=DIR: binaries from DIR (a copy, safe from rebuilds)
 SCENE=cases/submerged_landslide_heinrich/scene.toml
 OUT=runs/heinrich_humps
 reuse=no

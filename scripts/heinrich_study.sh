@@ -10,7 +10,7 @@
 # times the paper compares), about 25 minutes more.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-BIN=build/bin
+BIN=${BIN:-build/bin} # BIN=DIR: binaries from DIR (a copy, safe from rebuilds)
 SCENE=cases/submerged_landslide_heinrich/scene.toml
 OUT=runs/heinrich
 reuse=no fine=no
