@@ -52,11 +52,13 @@ enum class LoopPhysics { newtonian, rheology, multiphase };
 /// caps beta at 1.5; on the Poiseuille case that leaves the channel 5 % too fast at H/20
 /// (3 % at 1.5 would need H/80), 3 gives 2 % (docs/validation.md). Used by the viscous term
 /// and by the velocity gradient the rheology sees, which must agree.
+SEDISPH_INLINE real no_slip_beta(real d_i, real d_j) {
+    return d_i > 0 ? std::min<real>(3, 1 + d_j / d_i) : 3;
+}
 SEDISPH_INLINE real no_slip_factor(const Particles& P, std::size_t j, real dx, real dy) {
     const std::size_t w = P.wall_index(j);
     const real d_j = P.walls.wall_dist[w];
-    const real d_i = dx * P.walls.nx[w] + dy * P.walls.ny[w] - d_j;
-    return d_i > 0 ? std::min<real>(3, 1 + d_j / d_i) : 3;
+    return no_slip_beta(dx * P.walls.nx[w] + dy * P.walls.ny[w] - d_j, d_j);
 }
 
 /// `boundary.wall_continuity = "wall_line"` (mDBC walls only): what the fluid particle's
@@ -82,8 +84,7 @@ SEDISPH_INLINE real wall_normal_continuity(const Particles& P, std::size_t j, re
     const real d_i = dx * nx + dy * ny - d_j;
     if (d_i >= rest)
         return 0;
-    const real beta = d_i > 0 ? std::min<real>(3, 1 + d_j / d_i) : 3;
-    return (beta - 1) * (dvx * nx + dvy * ny) * (dx * nx + dy * ny);
+    return (no_slip_beta(d_i, d_j) - 1) * (dvx * nx + dvy * ny) * (dx * nx + dy * ny);
 }
 
 template <Kernel K, class Viscosity, bool Sps, class Diffusion, BoundaryKind Boundary,
