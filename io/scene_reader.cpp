@@ -685,8 +685,7 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
             b.fail("wall_density", "applies to dynamic walls only (boundary.type = \"dynamic\")");
         s.wall_continuity =
             b.choice("wall_continuity", wall_continuity_names, WallContinuity::wall_line);
-        if (b.has("wall_continuity") &&
-            (s.boundary != BoundaryKind::dynamic || s.wall_density != WallDensity::extrapolated))
+        if (b.has("wall_continuity") && !s.mdbc())
             b.fail("wall_continuity", "applies to mDBC walls only (boundary.type = \"dynamic\" "
                                       "with boundary.wall_density = \"extrapolated\")");
         if (s.boundary == BoundaryKind::dynamic &&
