@@ -160,16 +160,19 @@ def gravel_material(run):
 
 
 def humps(iface_pts, dx):
-    """Local maxima of the sediment thickness normal to the slope/bed along the
-    gravel-water interface (upper side), with a prominence of at least 1.5 dx. Interface
-    lines that span less than 3 dx (a grain or two thrown up into the water: a closed
-    contour around them) are not part of the sediment surface and are left out."""
-    extent = {}
+    """Local maxima of the sediment's height above the slope/bed (vertical, y - bed(x))
+    along the gravel-water interface (upper side), with a prominence of at least 1.5 dx.
+    Only the sediment surface counts: an interface line that spans less than 3 dx (a grain
+    or two thrown up into the water: a closed contour around them), or that comes no
+    closer to the slope/bed than 2 dx (a cluster of grains carried up into the water, such
+    as a lifted gate drags along; it had counted as a hump), is left out."""
+    extent, lowest = {}, {}
     for line, x, y in iface_pts:
         lo, hi = extent.get(line, ((x, y), (x, y)))
         extent[line] = ((min(lo[0], x), min(lo[1], y)), (max(hi[0], x), max(hi[1], y)))
+        lowest[line] = min(lowest.get(line, math.inf), y - float(bed(x)))
     keep = {line for line, (lo, hi) in extent.items()
-            if math.hypot(hi[0] - lo[0], hi[1] - lo[1]) >= 3 * dx}
+            if math.hypot(hi[0] - lo[0], hi[1] - lo[1]) >= 3 * dx and lowest[line] < 2 * dx}
     pts = np.array([(x, y) for line, x, y in iface_pts if line in keep])
     if len(pts) == 0:
         return 0, None
