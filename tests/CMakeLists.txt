@@ -62,6 +62,11 @@ add_test(NAME "python: scripts/sphrun.py reads a run folder as the solver wrote 
 set_tests_properties("python: scripts/sphrun.py reads a run folder as the solver wrote it"
                      PROPERTIES FIXTURES_REQUIRED cli_run_folder)
 
+# The submerged landslide's hump measure (scripts/heinrich_results.py humps(), results.md
+# and humps.md) on synthetic interfaces whose hump count is known by construction.
+add_test(NAME "python: the landslide's hump measure counts the sediment surface's humps, not grains in the water"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/humps_check.py ${CMAKE_SOURCE_DIR})
+
 # `sedisph sweep` on a tiny tank (tests/sweep/): --list-commands, and a real 2-run sweep.
 add_test(NAME "sweep: --list-commands prints one runnable command per combination"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/sweep_test.sh $<TARGET_FILE:sedisph>
