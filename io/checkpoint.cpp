@@ -47,6 +47,12 @@ template <class F> void for_each_array(Particles& P, F&& f) {
     f("motion", P.walls.motion, true);
 }
 
+/// Arrays that are either empty or one entry per particle (format version 3 on): stored
+/// as (string name, u32 element size, u64 count, raw bytes).
+template <class F> void for_each_optional_array(Particles& P, F&& f) {
+    f("fluidity", P.fluidity);
+}
+
 /// Appends to `out`, or streams to a file (no second copy of the state in memory: at 1M
 /// particles that copy was 113 MB); either way it keeps the FNV-1a checksum of what it wrote.
 class Writer {
@@ -151,6 +157,13 @@ void encode(Writer& w, const Checkpoint& c, const Particles& P) {
         w.pod(static_cast<std::uint32_t>(sizeof(T)));
         w.raw(a.data(), a.size() * sizeof(T));
     });
+    for_each_optional_array(const_cast<Particles&>(P), [&](const char* name, auto& a) {
+        using T = typename std::decay_t<decltype(a)>::value_type;
+        w.str(name);
+        w.pod(static_cast<std::uint32_t>(sizeof(T)));
+        w.pod(static_cast<std::uint64_t>(a.size()));
+        w.raw(a.data(), a.size() * sizeof(T));
+    });
     const RunSchedule& s = c.schedule;
     w.pod(static_cast<std::int64_t>(s.next_frame));
     w.pod(static_cast<std::int64_t>(s.next_log));
@@ -188,7 +201,7 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& name) 
     char m[8];
     r.raw(m, sizeof m);
     const auto version = r.pod<std::uint32_t>();
-    if (version != checkpoint_format_version)
+    if (version != checkpoint_format_version && version != 2) // 2: no optional arrays
         throw CheckpointError(name + ": checkpoint format version " + std::to_string(version) +
                               ", this sedisph reads version " +
                               std::to_string(checkpoint_format_version));
@@ -227,6 +240,22 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& name) 
         a.resize(static_cast<std::size_t>(len));
         r.raw(a.data(), a.size() * sizeof(T));
     });
+    if (version >= 3)
+        for_each_optional_array(c.particles, [&](const char* expect, auto& a) {
+            using T = typename std::decay_t<decltype(a)>::value_type;
+            if (r.str() != expect)
+                r.fail(std::string("expected array ") + expect);
+            if (r.pod<std::uint32_t>() != sizeof(T))
+                r.fail(std::string("wrong element size of array ") + expect);
+            const auto len = r.pod<std::uint64_t>();
+            if (len != 0 && len != n)
+                r.fail(std::string("array ") + expect + " has " + std::to_string(len) +
+                       " entries, not 0 or the particle count");
+            if (len > r.left() / sizeof(T))
+                r.fail(std::string("truncated array ") + expect);
+            a.resize(static_cast<std::size_t>(len));
+            r.raw(a.data(), a.size() * sizeof(T));
+        });
     RunSchedule& s = c.schedule;
     s.next_frame = static_cast<long>(r.pod<std::int64_t>());
     s.next_log = static_cast<long>(r.pod<std::int64_t>());

@@ -7,7 +7,9 @@
 //   time.end), string status, f64 time, i64 steps, u64 removed, f64 last dt, u32 last limit,
 //   u64 particle count, u64 wall count, u32 first wall id, then every array of Particles
 //   as (string name, u32 element size, raw bytes; the walls arrays hold one entry per wall
-//   particle, format version 2 on), then the run schedule (next frame, next log, checkpoint
+//   particle, format version 2 on), then the optional arrays, each empty or one entry per
+//   particle, as (string name, u32 element size, u64 count, raw bytes; version 3 on: the
+//   nonlocal fluidity), then the run schedule (next frame, next log, checkpoint
 //   interval and index, the frame list, the log text, the dt-limit counters, wall/output seconds,
 //   particle-steps), and last a u64 FNV-1a 64 checksum of every byte before it.
 // Strings are u64 length + bytes. Written through io/atomic_file, so it is whole or absent.
@@ -26,7 +28,8 @@
 
 namespace sedisph::io {
 
-inline constexpr std::uint32_t checkpoint_format_version = 2; // 2: per-wall arrays
+// 2: per-wall arrays; 3: optional per-particle arrays (fluidity). Version 2 is still read.
+inline constexpr std::uint32_t checkpoint_format_version = 3;
 
 /// A checkpoint that cannot be read: names the file and what is wrong.
 struct CheckpointError : std::runtime_error {

@@ -147,8 +147,10 @@ std::string limiting_particle(Simulation& sim) {
     const real cfl = sim.scene().cfl;
     // The three limits of Simulation::stable_dt, per particle: cfl sqrt(h/|a|),
     // cfl h/(c0 + max_mu) and, where the rheology gives each particle its own viscosity,
-    // 0.125 h^2 rho/eta. The particle named is the one with the smallest of them.
-    enum class Why { force, acoustic, viscous } why = Why::acoustic;
+    // 0.125 h^2 rho/eta, and with a nonlocal phase the fluidity bound 1/k. The particle
+    // named is the one with the smallest of them.
+    enum class Why { force, acoustic, viscous, fluidity } why = Why::acoustic;
+    const bool per_particle_k = r.dg_stiffness.size() == P.size();
     const bool per_particle_eta = r.eta.size() == P.size();
     std::size_t worst = P.size();
     real worst_dt = std::numeric_limits<real>::infinity();
@@ -166,11 +168,17 @@ std::string limiting_particle(Simulation& sim) {
         const real dt_v = per_particle_eta && r.eta[i] > 0
                               ? real(0.125) * h * h * P.rho[i] / r.eta[i]
                               : std::numeric_limits<real>::infinity();
-        const real dt_i = std::min({dt_f, dt_c, dt_v});
+        const real dt_g = per_particle_k && r.dg_stiffness[i] > 0
+                              ? 1 / r.dg_stiffness[i]
+                              : std::numeric_limits<real>::infinity();
+        const real dt_i = std::min({dt_f, dt_c, dt_v, dt_g});
         if (dt_i < worst_dt) {
             worst = i;
             worst_dt = dt_i;
-            why = dt_i == dt_v ? Why::viscous : dt_i == dt_f ? Why::force : Why::acoustic;
+            why = dt_i == dt_g   ? Why::fluidity
+                  : dt_i == dt_v ? Why::viscous
+                  : dt_i == dt_f ? Why::force
+                                 : Why::acoustic;
         }
     }
     if (worst == P.size())
@@ -188,6 +196,9 @@ std::string limiting_particle(Simulation& sim) {
     case Why::viscous:
         o << "effective viscosity " << r.eta[worst] << " Pa s (eta/rho "
           << r.eta[worst] / P.rho[worst] << " m^2/s)";
+        break;
+    case Why::fluidity:
+        o << "fluidity rate k " << r.dg_stiffness[worst] << " 1/s (nonlocal law)";
         break;
     }
     return o.str();
@@ -638,6 +649,11 @@ int resume_run(const ResumeOptions& opt) {
             (P.kind[i] == Kind::fluid && P.id[i] >= P.wall_id0))
             return bad((dir / checkpoint_name).string() + ": particle " + std::to_string(i) +
                        " has a phase, kind or id the scene does not define");
+    if (P.fluidity.size() != (sc.nonlocal() ? P.size() : 0))
+        return bad((dir / checkpoint_name).string() + ": " +
+                   (sc.nonlocal() ? "the scene has a friction_law = \"nonlocal\" phase but the "
+                                    "checkpoint has no fluidity"
+                                  : "the checkpoint has a fluidity the scene does not use"));
     for (std::size_t w = 0; w < P.walls.size(); ++w)
         if (static_cast<int>(P.walls.motion[w]) >= static_cast<int>(sc.motions.size()))
             return bad((dir / checkpoint_name).string() + ": wall particle " + std::to_string(w) +

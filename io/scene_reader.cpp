@@ -31,7 +31,7 @@ SceneError::SceneError(SourceLocation where_, std::string key_, std::string mess
     : std::runtime_error(located(where_, key_, message_)), where(std::move(where_)),
       key(std::move(key_)), message(std::move(message_)) {}
 
-std::vector<std::string> output_field_names(bool non_newtonian, bool multiphase) {
+std::vector<std::string> output_field_names(bool non_newtonian, bool multiphase, bool nonlocal) {
     std::vector<std::string> names{"velocity", "pressure", "density", "mass",
                                    "phase",    "kind",     "id"};
     if (non_newtonian || multiphase)
@@ -39,6 +39,8 @@ std::vector<std::string> output_field_names(bool non_newtonian, bool multiphase)
             names.emplace_back(f);
     if (multiphase)
         names.emplace_back("concentration");
+    if (nonlocal)
+        names.emplace_back("fluidity");
     return names;
 }
 
@@ -750,7 +752,8 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
                                          "mu_2",
                                          "i0",
                                          "grain_diameter",
-                                         "grain_density"};
+                                         "grain_density",
+                                         "nonlocal_amplitude"};
         static const char* mu_i_keys[] = {"mu_s", "mu_2", "i0", "grain_diameter", "grain_density"};
         if (p.rheology == RheologyKind::hbp) {
             if (ph.has("nu"))
@@ -786,11 +789,11 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
                 out.locations[ph.path() + ".yield_pressure"] = ph.where("yield_pressure");
             p.friction_law =
                 ph.choice("friction_law", friction_law_names, FrictionLaw::mohr_coulomb);
-            if (p.friction_law == FrictionLaw::mu_i) {
+            if (p.rate_dependent()) {
                 if (ph.has("bed_friction_angle"))
                     ph.fail("bed_friction_angle",
                             "applies to friction_law = \"mohr_coulomb\" only (with \"mu_i\" "
-                            "the wall pairs take the mu(I) law)");
+                            "or \"nonlocal\" the wall pairs take the mu(I) law)");
                 p.mu_s = ph.in_range("mu_s", 0.0, 10.0, 0.38);
                 p.mu_2 = ph.in_range("mu_2", 0.0, 10.0, 0.64);
                 if (p.mu_2 < p.mu_s)
@@ -799,10 +802,16 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
                 p.i0 = ph.positive("i0", 0.279);
                 p.grain_diameter = ph.positive("grain_diameter");
                 p.grain_density = ph.positive("grain_density", p.rho0);
+                if (p.friction_law == FrictionLaw::nonlocal)
+                    p.nonlocal_amplitude = ph.in_range("nonlocal_amplitude", 0.0, 10.0, 0.48);
+                else if (ph.has("nonlocal_amplitude"))
+                    ph.fail("nonlocal_amplitude", "applies to friction_law = \"nonlocal\" only");
             } else {
                 for (const char* k : mu_i_keys)
                     if (ph.has(k))
-                        ph.fail(k, "applies to friction_law = \"mu_i\" only");
+                        ph.fail(k, "applies to friction_law = \"mu_i\" or \"nonlocal\" only");
+                if (ph.has("nonlocal_amplitude"))
+                    ph.fail("nonlocal_amplitude", "applies to friction_law = \"nonlocal\" only");
             }
             p.nu = p.mu0 / p.rho0; // for reports only
         } else {
@@ -1008,7 +1017,7 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
     // [output]
     {
         Section o = root.sub("output");
-        s.fields = output_field_names(s.non_newtonian(), s.multiphase());
+        s.fields = output_field_names(s.non_newtonian(), s.multiphase(), s.nonlocal());
         if (const toml::node* n = o.node("fields")) {
             const toml::array* a = n->as_array();
             if (!a)
@@ -1016,7 +1025,8 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
             s.fields.clear();
             for (const toml::node& e : *a) {
                 const auto v = e.value<std::string>();
-                const auto valid = output_field_names(s.non_newtonian(), s.multiphase());
+                const auto valid =
+                    output_field_names(s.non_newtonian(), s.multiphase(), s.nonlocal());
                 if (!v || std::find(valid.begin(), valid.end(), *v) == valid.end()) {
                     std::string names;
                     for (const auto& f : valid)
@@ -1207,10 +1217,12 @@ std::string resolved_toml(const SceneSpec& s, const std::string& git_revision) {
               << quoted(std::string(name_of(yield_pressure_names, p.yield_pressure)))
               << "\nfriction_law = "
               << quoted(std::string(name_of(friction_law_names, p.friction_law))) << "\n";
-        if (p.non_newtonian() && p.friction_law == FrictionLaw::mu_i)
+        if (p.non_newtonian() && p.rate_dependent())
             o << "mu_s = " << num(p.mu_s) << "\nmu_2 = " << num(p.mu_2) << "\ni0 = " << num(p.i0)
               << "\ngrain_diameter = " << num(p.grain_diameter)
               << "\ngrain_density = " << num(p.grain_density) << "\n";
+        if (p.non_newtonian() && p.friction_law == FrictionLaw::nonlocal)
+            o << "nonlocal_amplitude = " << num(p.nonlocal_amplitude) << "\n";
         if (!p.non_newtonian())
             o << "nu = " << num(p.nu) << "\n";
     }

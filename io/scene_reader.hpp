@@ -70,6 +70,7 @@ std::string resolved_toml(const SceneSpec& spec, const std::string& git_revision
 /// The valid names of the output fields (the rheology fields viscosity, strain_rate,
 /// yield_stress, yielded exist only in scenes with a non-Newtonian phase or two phases;
 /// concentration only in two-phase scenes).
-std::vector<std::string> output_field_names(bool non_newtonian = false, bool multiphase = false);
+std::vector<std::string> output_field_names(bool non_newtonian = false, bool multiphase = false,
+                                            bool nonlocal = false);
 
 } // namespace sedisph::io

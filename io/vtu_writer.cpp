@@ -147,6 +147,8 @@ void write_vtu(const fs::path& path, const Particles& P, const SceneSpec& scene,
         if (wants(info, "concentration") && rh->concentration.size() == P.size())
             pd->AddArray(scalar("concentration", rh->concentration));
     }
+    if (wants(info, "fluidity") && P.fluidity.size() == P.size())
+        pd->AddArray(scalar("fluidity", P.fluidity));
 
     vtkFieldData* fd = grid->GetFieldData();
     auto field = [&](const char* name, double v) {

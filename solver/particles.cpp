@@ -20,6 +20,8 @@ void Particles::permute(std::span<const std::uint32_t> order) {
     std::vector<real> sr;
     for (auto* a : {&x, &y, &vx, &vy, &rho, &p, &m})
         permute_array(*a, order, sr);
+    if (!fluidity.empty())
+        permute_array(fluidity, order, sr);
     std::vector<Kind> sk;
     permute_array(kind, order, sk);
     std::vector<std::uint8_t> s8;
@@ -38,6 +40,8 @@ void Particles::Walls::resize(std::size_t n) {
 void Particles::resize(std::size_t n) {
     for (auto* a : {&x, &y, &vx, &vy, &rho, &p, &m})
         a->resize(n);
+    if (!fluidity.empty())
+        fluidity.resize(n);
     kind.resize(n);
     phase.resize(n);
     id.resize(n);

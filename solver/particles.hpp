@@ -23,6 +23,10 @@ struct Particles {
     std::vector<Kind> kind;
     std::vector<std::uint8_t> phase; // index into SceneSpec::phases
     std::vector<std::uint32_t> id;   // stable through reordering and removal
+    // Granular fluidity g [1/s] (models/rheology.hpp NonlocalFluidity): sized only in a
+    // scene with a friction_law = "nonlocal" phase, empty otherwise (and then not counted
+    // by bytes_per_particle, which is the fixed arrays').
+    std::vector<real> fluidity;
 
     // Wall data: one entry per wall particle, in build order, never permuted (the walls
     // of the 1M-particle dam break are 2 % of it: per-particle wall arrays were 51 of its
@@ -66,6 +70,7 @@ struct Particles {
     /// Bytes of state per particle of this set (walls included).
     double state_bytes_per_particle() const {
         return size() ? static_cast<double>(bytes_per_particle() * size() +
+                                            sizeof(real) * fluidity.size() +
                                             bytes_per_wall() * walls.size()) /
                             static_cast<double>(size())
                       : 0.0;

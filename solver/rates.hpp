@@ -140,13 +140,31 @@ struct RatesLoop {
         const std::span<const real> xs(s.x, n), ys(s.y, n);
         SpsSmagorinsky sps{sc.sps_cs, sc.sps_ci, sc.dx};
         [[maybe_unused]] const bool pore = !out.pore_pressure.empty();
+        // Nonlocal fluidity (a runtime flag of rheology scenes): the SPH Laplacian of g,
+        //   lap(g)_i = sum_j 2 V_j (g_i - g_j) F_ij   (Morris et al. 1997's form; F < 0),
+        // over the particle's own phase and its no-slip walls (g = 0 there); no flux through
+        // a free-slip wall, a free surface or another phase. And sum_j 2 V_j |F_ij|, for the
+        // explicit stability bound (models/rheology.hpp NonlocalFluidity).
+        [[maybe_unused]] const bool ngf = NonNewtonian && !out.dg.empty();
+        [[maybe_unused]] auto ngf_pair = [&](std::size_t i, std::size_t j) SEDISPH_LAMBDA_INLINE {
+            // Does i take j into its Laplacian, and with which g_j?
+            if (P.kind[i] != Kind::fluid || !ctx.rheology[P.phase[i]].nonlocal)
+                return false;
+            return P.kind[j] != Kind::fluid || P.phase[j] == P.phase[i];
+        };
+        auto g_of = [&](std::size_t j) SEDISPH_LAMBDA_INLINE {
+            return P.kind[j] == Kind::fluid ? s.g[j] : real(0);
+        };
 
         // The outputs of particle i from its sums: g = (du/dx, du/dy, dv/dx, dv/dy),
-        // c = (w_solid, w_all, pe_sum, pe_w).
-        auto finish = [&](std::size_t i, const real* g,
-                          [[maybe_unused]] const real* c) SEDISPH_LAMBDA_INLINE {
+        // c = (w_solid, w_all, pe_sum, pe_w), lap = (lap(g), sum 2 V |F|).
+        auto finish = [&](std::size_t i, const real* g, [[maybe_unused]] const real* c,
+                          [[maybe_unused]] const real* lap) SEDISPH_LAMBDA_INLINE {
             if constexpr (Sps)
                 out.txx[i] = out.txy[i] = out.tyy[i] = 0;
+            if constexpr (NonNewtonian)
+                if (ngf)
+                    out.dg[i] = out.dg_stiffness[i] = 0;
             if (P.kind[i] != Kind::fluid) {
                 if constexpr (NonNewtonian)
                     out.eta[i] = out.eta_wall[i] = out.strain_rate[i] = out.yield_stress[i] =
@@ -177,7 +195,22 @@ struct RatesLoop {
                     }
                     const real tau_y = rh.yield.tau_y(p_yield, gd);
                     out.yield_stress[i] = tau_y;
-                    out.eta[i] = rh.hbp.eta(gd, tau_y);
+                    if (rh.nonlocal) {
+                        // eta = p / g (capped) plus HBP's consistency term; g's rate from the
+                        // local mu(I) at this |gd| and p (models/rheology.hpp).
+                        const real pp = std::max<real>(p_yield, 0);
+                        const MuIFriction& mi = rh.yield.mu_i;
+                        const real mu_loc = pp > 0 ? mi.mu(mi.inertial_number(gd, pp)) : mi.mu_2;
+                        const real it0 = rh.ngf.inv_t0(pp);
+                        out.dg[i] = rh.ngf.rate(s.g[i], lap[0], gd, mu_loc, it0);
+                        out.dg_stiffness[i] = it0 * (mi.mu_2 + rh.ngf.a2d2 * lap[1]);
+                        out.eta[i] =
+                            std::min(NonlocalFluidity::eta_yield(pp, s.g[i], rh.hbp.eta_max) +
+                                         rh.hbp.terms(gd, 0).consistency,
+                                     rh.hbp.eta_max);
+                    } else {
+                        out.eta[i] = rh.hbp.eta(gd, tau_y);
+                    }
                     // At the wall line, dx/2 below a first row: the yield stress of the
                     // overburden there, which includes the particle's own lower half, with
                     // the bed friction angle. Acting through the Morris wall term at the
@@ -190,7 +223,9 @@ struct RatesLoop {
                         if (rh.yield_pressure == YieldPressure::overburden)
                             p_wall = out.overburden_wall[i];
                     const real tau_w = rh.yield_wall.tau_y(p_wall, gd);
-                    const auto tw = rh.hbp.terms(gd, tau_w); // eta_wall's two terms
+                    auto tw = rh.hbp.terms(gd, tau_w); // eta_wall's two terms
+                    if (rh.nonlocal) // the particle's fluidity sets its wall stress too
+                        tw.yield = NonlocalFluidity::eta_yield(p_wall, s.g[i], rh.hbp.eta_max);
                     const real e_w = tw.yield + tw.consistency;
                     out.eta_wall[i] = std::min(e_w, rh.hbp.eta_max);
                     // Coulomb's bound (cap_wall_friction): the friction coefficient, and
@@ -198,6 +233,15 @@ struct RatesLoop {
                     const real tau_f = tau_w - rh.yield_wall.c_cos_phi;
                     out.wall_mu[i] = p_wall > 0 ? tau_f / p_wall : 0;
                     out.wall_share[i] = tau_w > 0 && e_w > 0 ? tw.yield / e_w * tau_f / tau_w : 0;
+                    if (rh.nonlocal) {
+                        // A rough bed carries the stress ratio the particle's fluidity gives,
+                        // mu = |gd| / g (the local mu(I) where g is the local fluidity, more
+                        // where the bed's g = 0 has drawn g down); at g = 0 no bound: the
+                        // capped viscosity holds.
+                        const real gi = s.g[i];
+                        out.wall_mu[i] = gi > 0 ? gd / gi : 0;
+                        out.wall_share[i] = gi > 0 && e_w > 0 ? tw.yield / e_w : 0;
+                    }
                     if (!out.rxx.empty()) { // rheology_form = "stress"
                         const real dv = dudx + dvdy;
                         const real f = out.eta[i] / (s.rho[i] * s.rho[i]);
@@ -213,7 +257,8 @@ struct RatesLoop {
         };
 
         if (sc.pair_once && !grid.periodic_x()) {
-            constexpr std::size_t S = Multi ? 8 : 4; // sums per particle
+            constexpr std::size_t S0 = Multi ? 8 : 4; // sums per particle
+            const std::size_t S = S0 + (ngf ? 2 : 0); // + the two fluidity sums
             out.gradient_sums.assign(n * S, 0);
             real* __restrict acc = out.gradient_sums.data();
             for_each_pair_once(
@@ -223,6 +268,7 @@ struct RatesLoop {
                     [[maybe_unused]] const real pe_i = pore ? s.p[i] - out.pore_pressure[i] : 0;
                     real g[4] = {0, 0, 0, 0};
                     [[maybe_unused]] real c[4] = {0, 0, 0, 0};
+                    [[maybe_unused]] real l[2] = {0, 0};
                     half([&](std::size_t j, real dx, real dy, real r2) SEDISPH_LAMBDA_INLINE {
                         const bool fluid_j = P.kind[j] == Kind::fluid;
                         real beta = 1;
@@ -275,6 +321,19 @@ struct RatesLoop {
                                 }
                             }
                         }
+                        if constexpr (NonNewtonian) {
+                            if (ngf) {
+                                const real dgij = g_of(i) - g_of(j), aF = -2 * F;
+                                if (ngf_pair(i, j)) {
+                                    l[0] -= aF * vol_j * dgij;
+                                    l[1] += aF * vol_j;
+                                }
+                                if (ngf_pair(j, i)) {
+                                    aj[S0] += aF * vol_i * dgij;
+                                    aj[S0 + 1] += aF * vol_i;
+                                }
+                            }
+                        }
                     });
                     real* ai = acc + i * S;
                     for (std::size_t k = 0; k < 4; ++k)
@@ -282,9 +341,14 @@ struct RatesLoop {
                     if constexpr (Multi)
                         for (std::size_t k = 0; k < 4; ++k)
                             ai[4 + k] += c[k];
+                    if (ngf) {
+                        ai[S0] += l[0];
+                        ai[S0 + 1] += l[1];
+                    }
                 });
             parallel_for_each(n, [&](std::size_t i) {
-                finish(i, acc + i * S, Multi ? acc + i * S + 4 : nullptr);
+                finish(i, acc + i * S, Multi ? acc + i * S + 4 : nullptr,
+                       ngf ? acc + i * S + S0 : nullptr);
             });
             return;
         }
@@ -293,6 +357,7 @@ struct RatesLoop {
         parallel_for_each(n, [&](std::size_t i) SEDISPH_LAMBDA_INLINE {
             real g[4] = {0, 0, 0, 0};
             real c[4] = {0, 0, 0, 0}; // eq. 18 over fluid j != i; effective-pressure mean
+            real l[2] = {0, 0};       // the fluidity sums
             if (P.kind[i] == Kind::fluid)
                 grid.for_each_neighbor(
                     i, xs, ys, support,
@@ -328,8 +393,14 @@ struct RatesLoop {
                         g[1] += vol * du * F * dy;
                         g[2] += vol * dv * F * dx;
                         g[3] += vol * dv * F * dy;
+                        if constexpr (NonNewtonian)
+                            if (ngf && ngf_pair(i, j)) {
+                                const real aF = -2 * F;
+                                l[0] -= aF * vol * (s.g[i] - g_of(j));
+                                l[1] += aF * vol;
+                            }
                     });
-            finish(i, g, c);
+            finish(i, g, c, l);
         });
     }
 

@@ -99,6 +99,8 @@ inline constexpr std::array friction_law_names{
                            "tau_y = p sin(phi) + c cos(phi) (method eq. 14); default"},
     NameEntry<FrictionLaw>{"mu_i", FrictionLaw::mu_i,
                            "tau_y = mu(I) p + c cos(phi), Jop et al. (2006); not the method's"},
+    NameEntry<FrictionLaw>{"nonlocal", FrictionLaw::nonlocal,
+                           "mu(I) spread over A d by a fluidity field, Kamrin & Henann (2015)"},
 };
 
 inline constexpr std::array yield_pressure_names{

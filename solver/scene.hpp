@@ -23,7 +23,7 @@ enum class WallContinuity { particle, wall_line };
 enum class MotionKind { linear, sinusoidal };
 enum class RheologyKind { newtonian, hbp };
 enum class YieldPressure { total, overburden, effective };
-enum class FrictionLaw { mohr_coulomb, mu_i };
+enum class FrictionLaw { mohr_coulomb, mu_i, nonlocal };
 enum class ViscosityAverage { harmonic, arithmetic };
 /// How a non-Newtonian phase's stress enters the momentum equation: `morris`, the
 /// method's laminar term with the pair viscosity (method.md §2 eq. 4 term 3, §4 eq. 16),
@@ -60,6 +60,13 @@ struct PhaseSpec {
     real mu_s = real(0.38), mu_2 = real(0.64), i0 = real(0.279); // [-]
     real grain_diameter = 0;                                     // d [m]
     real grain_density = 0;                                      // rho_s [kg/m^3]; 0: rho0
+    // friction_law = "nonlocal" (models/rheology.hpp NonlocalFluidity): the mu(I) keys above
+    // are its local law, and A its nonlocal amplitude [-].
+    real nonlocal_amplitude = real(0.48);
+
+    bool rate_dependent() const {
+        return friction_law == FrictionLaw::mu_i || friction_law == FrictionLaw::nonlocal;
+    }
 
     bool non_newtonian() const { return rheology != RheologyKind::newtonian; }
 };
@@ -198,6 +205,13 @@ struct SceneSpec {
     bool non_newtonian() const {
         for (const PhaseSpec& p : phases)
             if (p.non_newtonian())
+                return true;
+        return false;
+    }
+    /// A phase with the nonlocal fluidity law: the particles carry a fluidity g.
+    bool nonlocal() const {
+        for (const PhaseSpec& p : phases)
+            if (p.non_newtonian() && p.friction_law == FrictionLaw::nonlocal)
                 return true;
         return false;
     }

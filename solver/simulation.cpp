@@ -24,6 +24,8 @@ const char* to_string(DtLimit l) {
         return "viscous";
     case DtLimit::output:
         return "output";
+    case DtLimit::fluidity:
+        return "fluidity";
     }
     return "?";
 }
@@ -59,10 +61,15 @@ Simulation::Simulation(SceneSpec scene)
         const real phi = ph.friction_angle * pi / 180;
         rh.yield.sin_phi = std::sin(phi);
         rh.yield.c_cos_phi = ph.cohesion * std::cos(phi);
-        if (ph.friction_law == FrictionLaw::mu_i) {
+        if (ph.rate_dependent()) {
             rh.yield.rate_dependent = true;
             rh.yield.mu_i = {ph.mu_s, ph.mu_2, ph.i0, ph.grain_diameter,
                              ph.grain_density > 0 ? ph.grain_density : ph.rho0};
+        }
+        if (rh.non_newtonian && ph.friction_law == FrictionLaw::nonlocal) {
+            rh.nonlocal = true;
+            const real ad = ph.nonlocal_amplitude * ph.grain_diameter;
+            rh.ngf = {ad * ad, 1 / ph.grain_diameter, 1 / rh.yield.mu_i.rho_s};
         }
         rh.yield_wall = rh.yield;
         if (ph.bed_friction_angle >= 0) { // Mohr-Coulomb only (scene reader)
@@ -117,6 +124,9 @@ Simulation::Simulation(SceneSpec scene)
                                                               : hi / lo;
             }
     }
+    nonlocal_ = scene_.nonlocal();
+    if (nonlocal_) // at rest: g = 0, eta at its cap (models/rheology.hpp NonlocalFluidity)
+        P_.fluidity.assign(P_.size(), 0);
     grid_.reset(scene_.domain_min, scene_.domain_max, ctx_.support, scene_.periodic_x);
     rates_fn_ = make_rates_function(scene_);
     update_pressure(P_.rho.data(), P_.p.data());
@@ -147,7 +157,8 @@ std::vector<std::string> Simulation::active_terms() const {
         t.emplace_back("sps_turbulence");
     for (const PhaseSpec& ph : scene_.phases)
         if (ph.non_newtonian())
-            t.emplace_back("rheology_hbp_" + ph.name);
+            t.emplace_back("rheology_hbp_" + ph.name +
+                           (ph.friction_law == FrictionLaw::nonlocal ? "_nonlocal_fluidity" : ""));
     if (scene_.multiphase()) {
         t.emplace_back("two_phase_interface_grenier2009");
         t.emplace_back("mixture_viscosity_owen");
@@ -261,10 +272,11 @@ void Simulation::extrapolate_wall_density(const real* x, const real* y, real* rh
         mdbc_walls<WendlandC2>(P_, grid_, ctx_.h, x, y, rho, p, ctx_.phases);
 }
 
-void Simulation::evaluate_owned(real* x, real* y, real* vx, real* vy, real* rho, real* p) {
+void Simulation::evaluate_owned(real* x, real* y, real* vx, real* vy, real* rho, real* p,
+                                const real* g) {
     if (mdbc_)
         extrapolate_wall_density(x, y, rho, p);
-    evaluate({x, y, vx, vy, rho, p});
+    evaluate({x, y, vx, vy, rho, p, g});
 }
 
 void Simulation::place_walls(real t, real* x, real* y, real* vx, real* vy) const {
@@ -457,11 +469,21 @@ real Simulation::stable_dt(DtLimit& limit) const {
             limit = DtLimit::viscous;
         }
     }
+    if (nonlocal_) {
+        // The explicit fluidity update: dt k < 1 (its midpoint scheme is stable to dt k < 2).
+        const real k = parallel_reduce_det(
+            P_.size(), real{0}, [&](std::size_t i) { return rates_.dg_stiffness[i]; },
+            [](real a, real b) { return std::max(a, b); });
+        if (k > 0 && 1 / k < dt) {
+            dt = 1 / k;
+            limit = DtLimit::fluidity;
+        }
+    }
     return dt;
 }
 
 void Simulation::release_step_scratch() {
-    for (auto* a : {&xh_, &yh_, &vxh_, &vyh_, &rhoh_, &ph_, &rates_.gradient_sums})
+    for (auto* a : {&xh_, &yh_, &vxh_, &vyh_, &rhoh_, &ph_, &gh_, &rates_.gradient_sums})
         std::vector<real>().swap(*a);
 }
 
@@ -470,6 +492,8 @@ void Simulation::size_scratch() {
     for (auto* a : {&xh_, &yh_, &vxh_, &vyh_, &rhoh_, &ph_})
         if (a->size() != n)
             a->resize(n);
+    if (nonlocal_ && gh_.size() != n)
+        gh_.resize(n);
     if (rates_.ax.size() == n)
         return;
     rates_.resize(n);
@@ -494,13 +518,17 @@ void Simulation::size_scratch() {
     }
     if (scene_.multiphase())
         rates_.concentration.resize(n);
+    if (nonlocal_) {
+        rates_.dg.resize(n);
+        rates_.dg_stiffness.resize(n);
+    }
 }
 
 const Rates& Simulation::compute_rates() {
     prepare_neighbours(P_.x.data(), P_.y.data(), false);
     size_scratch();
-    evaluate_owned(P_.x.data(), P_.y.data(), P_.vx.data(), P_.vy.data(), P_.rho.data(),
-                   P_.p.data());
+    evaluate_owned(P_.x.data(), P_.y.data(), P_.vx.data(), P_.vy.data(), P_.rho.data(), P_.p.data(),
+                   nonlocal_ ? P_.fluidity.data() : nullptr);
     return rates_;
 }
 
@@ -510,8 +538,8 @@ void Simulation::step(real max_dt) {
     size_scratch();
 
     // Forces of state n, then the step they allow.
-    evaluate_owned(P_.x.data(), P_.y.data(), P_.vx.data(), P_.vy.data(), P_.rho.data(),
-                   P_.p.data());
+    evaluate_owned(P_.x.data(), P_.y.data(), P_.vx.data(), P_.vy.data(), P_.rho.data(), P_.p.data(),
+                   nonlocal_ ? P_.fluidity.data() : nullptr);
     {
         const auto nb = parallel_reduce_det(
             n, std::size_t{0},
@@ -552,11 +580,15 @@ void Simulation::step(real max_dt) {
             yh_[i] = hy.x;
             vyh_[i] = hy.v;
             rhoh_[i] = symplectic::predict_density(P_.rho[i], rates_.drho[i], dt);
+            if (nonlocal_)
+                gh_[i] = std::max<real>(P_.fluidity[i] + half * rates_.dg[i], 0);
         } else {
             xh_[i] = P_.x[i];
             yh_[i] = P_.y[i];
             vxh_[i] = P_.vx[i];
             vyh_[i] = P_.vy[i];
+            if (nonlocal_)
+                gh_[i] = 0;
             // mDBC walls: their density is set from the fluid at each evaluation.
             rhoh_[i] = dynamic && !mdbc_
                            ? std::max(symplectic::predict_density(P_.rho[i], rates_.drho[i], dt),
@@ -570,7 +602,8 @@ void Simulation::step(real max_dt) {
 
     // Forces of the half-step state.
     prepare_neighbours(xh_.data(), yh_.data(), false);
-    evaluate_owned(xh_.data(), yh_.data(), vxh_.data(), vyh_.data(), rhoh_.data(), ph_.data());
+    evaluate_owned(xh_.data(), yh_.data(), vxh_.data(), vyh_.data(), rhoh_.data(), ph_.data(),
+                   nonlocal_ ? gh_.data() : nullptr);
 
     // Corrector (eq. 23).
     parallel_for_each(n, [&](std::size_t i) {
@@ -582,6 +615,8 @@ void Simulation::step(real max_dt) {
             P_.y[i] = cy.x;
             P_.vy[i] = cy.v;
             P_.rho[i] = symplectic::correct_density(P_.rho[i], rates_.drho[i], rhoh_[i], dt);
+            if (nonlocal_) // midpoint rule, g >= 0
+                P_.fluidity[i] = std::max<real>(P_.fluidity[i] + dt * rates_.dg[i], 0);
         } else if (dynamic && !mdbc_) {
             // Wall density is not let below rho0, so walls never pull fluid in
             // (DualSPHysics does the same).
@@ -625,7 +660,8 @@ std::optional<StateFault> Simulation::check_state() const {
         [&](std::size_t i) -> std::size_t {
             const bool ok = std::isfinite(P_.x[i]) && std::isfinite(P_.y[i]) &&
                             std::isfinite(P_.vx[i]) && std::isfinite(P_.vy[i]) &&
-                            std::isfinite(P_.rho[i]) && std::isfinite(P_.p[i]) && P_.rho[i] > 0;
+                            std::isfinite(P_.rho[i]) && std::isfinite(P_.p[i]) && P_.rho[i] > 0 &&
+                            (P_.fluidity.empty() || std::isfinite(P_.fluidity[i]));
             return ok ? P_.size() : i;
         },
         [](std::size_t a, std::size_t b) { return std::min(a, b); });
@@ -633,9 +669,14 @@ std::optional<StateFault> Simulation::check_state() const {
         return std::nullopt;
     const std::size_t i = bad;
     StateFault f{P_.id[i], "", 0, {P_.x[i], P_.y[i]}};
-    const std::pair<const char*, real> q[] = {{"x", P_.x[i]},           {"y", P_.y[i]},
-                                              {"velocity_x", P_.vx[i]}, {"velocity_y", P_.vy[i]},
-                                              {"density", P_.rho[i]},   {"pressure", P_.p[i]}};
+    const std::pair<const char*, real> q[] = {
+        {"x", P_.x[i]},
+        {"y", P_.y[i]},
+        {"velocity_x", P_.vx[i]},
+        {"velocity_y", P_.vy[i]},
+        {"density", P_.rho[i]},
+        {"pressure", P_.p[i]},
+        {"fluidity", P_.fluidity.empty() ? real(0) : P_.fluidity[i]}};
     for (auto [name, v] : q)
         if (!std::isfinite(v) || (std::string(name) == "density" && v <= 0)) {
             f.quantity = name;

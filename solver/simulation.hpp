@@ -20,7 +20,7 @@
 namespace sedisph {
 
 /// Which limit set the last time step (method.md §7).
-enum class DtLimit { force, acoustic, viscous, output };
+enum class DtLimit { force, acoustic, viscous, output, fluidity };
 const char* to_string(DtLimit l);
 
 /// A fault that ends a run: what, where, which particle.
@@ -31,6 +31,7 @@ struct SimulationFault : std::runtime_error {
 /// A view of one state (level n or n+1/2) for the rates function.
 struct StateView {
     const real *x, *y, *vx, *vy, *rho, *p;
+    const real* g = nullptr; // fluidity (nonlocal scenes only)
 };
 
 /// Everything the rates function reads besides the state.
@@ -63,6 +64,9 @@ struct Rates {
     // Rheology (only sized when a phase is non-Newtonian): effective dynamic viscosity
     // [Pa s], |strain rate| [1/s] and yield stress [Pa] of each particle.
     std::vector<real> eta, strain_rate, yield_stress;
+    // Nonlocal fluidity (only sized in a scene with a "nonlocal" phase): dg/dt [1/s^2] and
+    // the rate k [1/s] of its explicit stability bound dt k < 1 (models/rheology.hpp).
+    std::vector<real> dg, dg_stiffness;
     // The viscosity a wall pair uses [Pa s]: the particle's law at the wall line, i.e. with
     // the yield pressure plus the weight of the particle's own lower half (PhaseRheology::
     // half_cell_weight), so that a particle row next to a wall carries the yield stress of
@@ -162,7 +166,8 @@ class Simulation {
     void update_pressure(const real* rho, real* p) const;
     void extrapolate_wall_density(const real* x, const real* y, real* rho, real* p) const;
     /// evaluate() at a state this Simulation owns, after the mDBC wall densities.
-    void evaluate_owned(real* x, real* y, real* vx, real* vy, real* rho, real* p);
+    void evaluate_owned(real* x, real* y, real* vx, real* vy, real* rho, real* p,
+                        const real* g = nullptr);
     real stable_dt(DtLimit& limit) const;
 
     SceneSpec scene_;
@@ -173,7 +178,7 @@ class Simulation {
     Rates rates_;
     RatesFunction rates_fn_;
     // Half-step state.
-    std::vector<real> xh_, yh_, vxh_, vyh_, rhoh_, ph_;
+    std::vector<real> xh_, yh_, vxh_, vyh_, rhoh_, ph_, gh_;
     std::vector<real> eos_B_, eos_rho0_; // per phase
     std::vector<real> column_top_;       // overburden scratch: top of each phase per column
     std::vector<real> buoyant_weight_;   // overburden: rho0 (- rho_carrier if submerged)
@@ -186,6 +191,7 @@ class Simulation {
     bool mdbc_ = false;       // dynamic walls with wall_density = "extrapolated"
     bool overburden_ = false; // some phase takes its yield pressure from the overburden
     bool pore_ = false;       // some phase takes it from the effective pressure
+    bool nonlocal_ = false;   // some phase has the nonlocal fluidity law (P_.fluidity)
 };
 
 } // namespace sedisph

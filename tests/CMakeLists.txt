@@ -4,7 +4,7 @@ include(Catch)
 add_executable(sedisph_tests test_main.cpp test_kernels.cpp test_cell_grid.cpp
                test_eos_integrator.cpp test_operators.cpp test_scene_reader.cpp
                test_checkpoint.cpp test_fuzz_regressions.cpp test_rheology.cpp
-               test_pair_loops.cpp test_mdbc.cpp test_density_diffusion.cpp
+               test_pair_loops.cpp test_mdbc.cpp test_density_diffusion.cpp test_nonlocal.cpp
                test_atomic_file.cpp test_overburden.cpp test_wall_friction.cpp)
 target_link_libraries(sedisph_tests PRIVATE sedisph_io Catch2::Catch2)
 # The post reader's fuzz regressions (test_fuzz_regressions.cpp).

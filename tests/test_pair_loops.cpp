@@ -37,6 +37,10 @@ std::size_t compare_loops(const io::LoadedScene& scene, real t_end, real u) {
             S.rho[i] *= 1 + 1e-3 * r(gen);
             S.p[i] += 1e-3 * r(gen) * std::abs(S.p[i]);
         }
+        if (!S.fluidity.empty()) // a nonlocal phase: its fluidity too (drawn after the rest)
+            for (std::size_t i = 0; i < S.size(); ++i)
+                if (S.kind[i] == Kind::fluid)
+                    S.fluidity[i] = 20 * (r(gen) + real(0.5));
     }
     SceneSpec gather_spec = scene.spec;
     gather_spec.pair_once = false;
@@ -82,6 +86,8 @@ std::size_t compare_loops(const io::LoadedScene& scene, real t_end, real u) {
     same_field(a.eta, b.eta, "eta");
     same_field(a.yield_stress, b.yield_stress, "yield_stress");
     same_field(a.concentration, b.concentration, "concentration");
+    same_field(a.dg, b.dg, "dg");
+    same_field(a.dg_stiffness, b.dg_stiffness, "dg_stiffness");
     std::size_t fluid = 0;
     for (std::size_t i = 0; i < n; ++i) {
         CAPTURE(i, P.x[i], P.y[i], static_cast<int>(P.kind[i]), static_cast<int>(P.phase[i]));
@@ -134,6 +140,12 @@ TEST_CASE("pair-once and gather loops agree for rheology and two phases",
         sets.insert(sets.end(), variant.begin(), variant.end());
         CHECK(compare_loops(load("cases/granular_collapse_lajeunesse/scene.toml", sets), 0.01,
                             0.05) > 200);
+    }
+    SECTION("granular collapse, l0/20, 0.01 s: the nonlocal fluidity law") {
+        CHECK(compare_loops(
+                  load("cases/granular_collapse_lajeunesse/scene_nonlocal.toml",
+                       {"discretisation.dx=0.00265", "time.end=0.01", "time.output_interval=0.01"}),
+                  0.01, 0.05) > 200);
     }
     SECTION("submerged landslide, dx = 0.04 m, 0.01 s: water and HBP sediment") {
         const std::vector<std::string> variant =

@@ -122,7 +122,8 @@ TEST_CASE("command-line overrides (set key=value) apply, and their errors name t
 TEST_CASE("resolved scenes read back to the same scene", "[scene]") {
     for (const char* name :
          {"hydrostatic/scene.toml", "dambreak_martin_moyce/scene.toml",
-          "dambreak_lobovsky/scene.toml", "granular_collapse_lajeunesse/scene_mu_i.toml"}) {
+          "dambreak_lobovsky/scene.toml", "granular_collapse_lajeunesse/scene_mu_i.toml",
+          "granular_collapse_lajeunesse/scene_nonlocal.toml"}) {
         INFO(name);
         const fs::path p = fs::path(SEDISPH_SOURCE_DIR) / "cases" / name;
         const io::LoadedScene a = io::read_scene(p.string());
@@ -369,4 +370,38 @@ TEST_CASE("the case scenes build without geometry warnings", "[scene]") {
             CHECK(io::geometry_warnings(scene, io::build_checked(scene)).empty());
         }
     }
+}
+
+TEST_CASE("the nonlocal law's keys: where they apply, and the fluidity it adds", "[scene]") {
+    const fs::path dir = fs::path(SEDISPH_SOURCE_DIR) / "cases/granular_collapse_lajeunesse";
+    const io::LoadedScene nl = io::read_scene((dir / "scene_nonlocal.toml").string());
+    REQUIRE(nl.spec.phases[0].friction_law == FrictionLaw::nonlocal);
+    CHECK(nl.spec.phases[0].nonlocal_amplitude == Approx(0.48));
+    CHECK(nl.spec.nonlocal());
+    CHECK(std::find(nl.spec.fields.begin(), nl.spec.fields.end(), "fluidity") !=
+          nl.spec.fields.end());
+    const io::LoadedScene mu_i = io::read_scene((dir / "scene_mu_i.toml").string());
+    CHECK_FALSE(mu_i.spec.nonlocal());
+    CHECK(std::find(mu_i.spec.fields.begin(), mu_i.spec.fields.end(), "fluidity") ==
+          mu_i.spec.fields.end());
+    const auto error_of = [](const fs::path& p, std::vector<std::string> sets) {
+        try {
+            io::read_scene(p.string(), sets);
+        } catch (const io::SceneError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    CHECK_THAT(error_of(dir / "scene_mu_i.toml", {"phase[0].nonlocal_amplitude=0.5"}),
+               Catch::Contains("phase[0].nonlocal_amplitude") &&
+                   Catch::Contains("applies to friction_law = \"nonlocal\" only"));
+    CHECK_THAT(error_of(dir / "scene.toml", {"phase[0].grain_diameter=0.001"}),
+               Catch::Contains("applies to friction_law = \"mu_i\" or \"nonlocal\" only"));
+    CHECK_THAT(error_of(dir / "scene_nonlocal.toml", {"phase[0].nonlocal_amplitude=-1"}),
+               Catch::Contains("phase[0].nonlocal_amplitude"));
+    CHECK_THAT(
+        error_of(dir / "scene_nonlocal.toml", {"output.fields=[\"fluidity\", \"velocity\"]"}),
+        Catch::Equals("no error"));
+    CHECK_THAT(error_of(dir / "scene_mu_i.toml", {"output.fields=[\"fluidity\"]"}),
+               Catch::Contains("unknown field \"fluidity\""));
 }

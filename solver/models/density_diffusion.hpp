@@ -57,6 +57,8 @@ struct PhaseRheology {
     MohrCoulombYield yield_wall{}; // at a wall line: phi -> the bed friction angle delta
     YieldPressure yield_pressure = YieldPressure::total; // which p enters tau_y (eq. 14)
     real half_cell_weight = 0; // rho0 |g| dx/2 [Pa]: yield pressure at a wall line (eta_wall)
+    bool nonlocal = false;     // friction_law = "nonlocal": eta = p / g (models/rheology.hpp)
+    NonlocalFluidity ngf{};
 };
 
 struct NoDensityDiffusion {

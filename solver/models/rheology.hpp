@@ -43,6 +43,37 @@
 //   eta = tau_y (1 - exp(-m |gd|)) / |gd| + ... this is the Papanastasiou-regularised
 //   mu(I) rheology.
 //
+// NonlocalFluidity (Kamrin & Koval 2012, PRL 108:178301; Henann & Kamrin 2013, PNAS
+// 110:6730; its dynamical form, Kamrin & Henann 2015, Soft Matter 11:179): an option in place
+// of the local mu(I), not the method's law. A grain-scale "fluidity" g [1/s] sets the
+// stress ratio, mu = |gd| / g, i.e. eta = p / g, and obeys a reaction-diffusion equation
+//   t0 dg/dt = A^2 d^2 lap(g) - (mu_s - mu) g - b mu sqrt(rho_s d^2 / p) g^2.
+// Its steady homogeneous solution is the local law (mu = mu_s + b I for their linear law);
+// the Laplacian spreads fluidity over the cooperativity length xi = A d / sqrt|mu - mu_s|,
+// so that a layer a few grains thick on a rough base, where g = 0, stops where the local
+// law would let it flow (the stopping height h_stop of Pouliquen 1999, which this equation
+// predicts: Kamrin & Henann 2015).
+// Here the local law is the MuIFriction curve above (A = 0 gives back the local mu(I)
+// without Papanastasiou's regularisation; the cap eta_max bounds p / g as g -> 0), and
+// mu = |gd| / g, exact wherever eta = p / g is below the cap, turns the equation into
+//   dg/dt = (1 / t0) (A^2 d^2 lap(g) + |gd| - mu_loc(I) g),   t0 = d sqrt(rho_s / p),
+// linear in g: it relaxes to the local fluidity |gd| / mu_loc(I) at the rate mu_loc / t0
+// and diffuses at A^2 d^2 / t0 [m^2/s]. (In the capped, solid-like region the stress is
+// eta_max |gd| < p |gd| / g; using |gd| / g there keeps g from having to grow out of zero
+// and meets the stress form where the cap lets go.) t0 = d sqrt(rho_s / p) is the
+// inertial time of a grain under pressure p (the choice of Henann & Kamrin; it sets only how
+// fast g follows, not the steady state). A [-]: 0.48 for glass beads (Henann & Kamrin 2013,
+// with mu_s = 0.3819, b = 0.9377). Boundaries (solver/rates.hpp): g = 0 at a no-slip (rough)
+// wall, no flux through a free-slip wall and a free surface (Kamrin & Henann 2015). The wall
+// pairs take the particle's own p_wall / g, and the Coulomb bound of the wall friction
+// (cap_wall_friction) is the particle's stress ratio |gd| / g: the local mu(I) where g is
+// the local fluidity, more where the wall's g = 0 has drawn g down, none at g = 0. (With
+// the local law's bound instead, mu(I -> 0) = mu_s, a layer on a bed steeper than mu_s
+// slid on its first row whatever its fluidity: measured on tests/scenes/nonlocal_incline.toml,
+// a 3 mm layer went at 4.9 mm/s with A = 0.48 and 5.0 mm/s with A = 0 after 0.3 s.)
+// Explicit in time: stable for dt k < 1, k = (mu_2 + A^2 d^2 sum_j 2 V_j |F_ij|) / t0, the
+// solver's "fluidity" time-step limit (solver/simulation.cpp).
+//
 // Pair viscosity between two particles of non-Newtonian phases, eq. 16:
 //   harmonic  eta_ij = 2 eta_i eta_j / (eta_i + eta_j)   (default; favours the weaker)
 //   arithmetic eta_ij = (eta_i + eta_j) / 2              (for comparison)
@@ -90,6 +121,26 @@ struct MohrCoulombYield {
         if (pp <= 0)
             return c_cos_phi;
         return pp * mu_i.mu(mu_i.inertial_number(gd, pp)) + c_cos_phi;
+    }
+};
+
+/// The nonlocal fluidity model above: the rate of g and the bulk viscosity it sets.
+struct NonlocalFluidity {
+    real a2d2 = 0; // (A d)^2 [m^2]
+    real inv_d = 0;
+    real inv_rho_s = 0;
+
+    /// 1 / t0 = sqrt(p / rho_s) / d [1/s] at pressure p (0 at p <= 0: g is frozen there).
+    real inv_t0(real p) const { return p > 0 ? std::sqrt(p * inv_rho_s) * inv_d : 0; }
+    /// dg/dt [1/s^2] from g, its SPH Laplacian lap [1/(s m^2)], |gd| [1/s], the local
+    /// friction mu_loc [-] at this |gd| and p, and 1 / t0.
+    real rate(real g, real lap, real gd, real mu_loc, real inv_t0_p) const {
+        return inv_t0_p * (a2d2 * lap + gd - mu_loc * g);
+    }
+    /// The yield part of eta [Pa s]: p / g, capped at eta_max (which g = 0 also gives).
+    static real eta_yield(real p, real g, real eta_max) {
+        const real pp = std::max<real>(p, 0);
+        return pp < g * eta_max ? pp / g : eta_max;
     }
 };
 
