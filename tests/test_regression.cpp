@@ -757,3 +757,66 @@ TEST_CASE("frictional slope: a layer holds when sin(phi) > tan(slope) and slides
         CHECK(run(40.0, {"phase[0].bed_friction_angle=38.0"}) < 0.25);
     }
 }
+
+TEST_CASE("nonlocal fluidity: a layer thinner than h_stop stops where the local law lets it flow",
+          "[regression][nonlocal]") {
+    // tests/scenes/nonlocal_incline.toml: a 3 mm (4-row) layer of the Lajeunesse beads on a
+    // rough bed under gravity tilted to tan(theta) = mu_s + 0.02. Kamrin & Henann's (2015)
+    // stopping height is pi A d / (2 sqrt(tan theta - mu_s)) = 6.1 mm: the layer is half of
+    // it. With A = 0 (the local mu(I) law) nothing holds it: it accelerates (measured: max
+    // speed 1.12 mm/s at 0.5 s, 2.37 at 1.0 s). With A = 0.48 it creeps at the viscosity
+    // cap's steady rate (0.61 mm/s at 0.5 and 1.0 s; rho g sin(theta) H^2 / (2 eta_max) =
+    // 0.43 mm/s at the surface of a layer stuck to its bed). Asserted: the nonlocal layer's
+    // speed changes by less than 5 % from 0.5 to 1.0 s and stays below twice the cap's creep;
+    // the local one's grows by more than half.
+    auto speeds = [](real amplitude) {
+        const io::LoadedScene scene = io::read_scene(
+            (fs::path(SEDISPH_SOURCE_DIR) / "tests/scenes/nonlocal_incline.toml").string(),
+            {"fluid[0].box_max=[0.0075, 0.003]",
+             "phase[0].nonlocal_amplitude=" + std::to_string(amplitude)});
+        Simulation sim(scene.spec);
+        std::pair<real, real> v{};
+        advance(sim, real(0.5));
+        v.first = sim.diagnostics().max_speed;
+        advance(sim, real(1.0));
+        v.second = sim.diagnostics().max_speed;
+        return v;
+    };
+    const auto [nl_05, nl_10] = speeds(real(0.48));
+    const auto [loc_05, loc_10] = speeds(real(0));
+    CAPTURE(nl_05, nl_10, loc_05, loc_10);
+    const real creep = 2500 * real(3.8294) * real(0.003) * real(0.003) / (2 * 100);
+    CHECK(std::abs(nl_10 / nl_05 - 1) < real(0.05));
+    CHECK(nl_10 < 2 * creep);
+    CHECK(loc_10 > real(1.5) * loc_05);
+    CHECK(loc_10 > 3 * creep);
+}
+
+TEST_CASE("nonlocal fluidity: its explicit step limit binds when A d is large, and holds",
+          "[regression][nonlocal]") {
+    // The 12 mm incline layer with A = 10 (A d = 11.5 mm, ten times the spacing) and
+    // eta_max = 10 Pa s: the fluidity's stability rate k = (mu_2 + A^2 d^2 sum 2 V |F|) / t0
+    // (~2e5 1/s at the bed) sets dt = 1/k ~ 5e-6 s, below the viscous (4e-5 s) and acoustic
+    // limits. Over 0.05 s it must set most steps, and the fluidity stays finite and >= 0.
+    const io::LoadedScene scene = io::read_scene(
+        (fs::path(SEDISPH_SOURCE_DIR) / "tests/scenes/nonlocal_incline.toml").string(),
+        {"phase[0].nonlocal_amplitude=10", "phase[0].eta_max=10"});
+    Simulation sim(scene.spec);
+    long fluidity_steps = 0, steps = 0;
+    while (sim.time() < real(0.05) - 1e-12) {
+        sim.step(real(0.05) - sim.time());
+        ++steps;
+        fluidity_steps += sim.last_limit() == DtLimit::fluidity;
+    }
+    CAPTURE(steps, fluidity_steps);
+    CHECK(fluidity_steps > steps / 2);
+    CHECK_FALSE(sim.check_state());
+    const Particles& P = sim.particles();
+    real gmax = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        REQUIRE(std::isfinite(P.fluidity[i]));
+        REQUIRE(P.fluidity[i] >= 0);
+        gmax = std::max(gmax, P.fluidity[i]);
+    }
+    CHECK(gmax > 0); // the layer moved
+}
