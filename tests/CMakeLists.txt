@@ -128,7 +128,8 @@ add_test(NAME "cli: sedisph-post front measures a slide along its slope"
                  $<TARGET_FILE:sedisph-post> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_slope)
 
 # Resume of a periodic Bingham channel and a granular collapse (rheology, overburden yield,
-# moving gate), stopped by SIGINT or extended with --end, byte-identical to one run.
+# moving gate; and with the nonlocal law, whose fluidity is state), stopped by SIGINT or
+# extended with --end, byte-identical to one run.
 add_test(NAME "cli: resumed periodic and rheology runs write the same frames as an uninterrupted one"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/resume_scenes.sh $<TARGET_FILE:sedisph>
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_resume_scenes)

@@ -3,7 +3,8 @@
 # (cases/poiseuille_bingham) and a granular collapse with HBP rheology, overburden yield
 # pressure and a moving gate (cases/granular_collapse_lajeunesse), each stopped by SIGINT
 # at whatever step it has reached and resumed, and each run to half time and extended with
-# --end, write frames byte-identical (cmp) to an uninterrupted run.
+# --end, write frames byte-identical (cmp) to an uninterrupted run; the collapse also with
+# the nonlocal fluidity law (scene_nonlocal.toml), whose fluidity is part of the state.
 set -euo pipefail
 bin=$1 src=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
@@ -74,4 +75,11 @@ if not wrapped:
 print('bingham: %d of %d fluid particles crossed the periodic boundary' % (len(wrapped), len(first)))
 EOF
 check_scene granular "${granular[@]}"
-echo "resume_scenes OK: periodic Bingham channel and granular collapse resume bitwise"
+# The same collapse with the nonlocal law: the particles carry a fluidity, which the
+# checkpoint must keep (without it the continuation restarts g at 0 and differs).
+nonlocal=("$src/cases/granular_collapse_lajeunesse/scene_nonlocal.toml" --set time.end=0.1
+          --set time.output_interval=0.01 --set discretisation.dx=0.0035333
+          --set 'domain.min=[-0.02, -0.02]' -q)
+check_scene nonlocal "${nonlocal[@]}"
+echo "resume_scenes OK: periodic Bingham channel, granular collapse and its nonlocal variant" \
+    "resume bitwise"
