@@ -70,6 +70,37 @@ if held and flows:
     print(f"\nWith A = 0.48 the thickest layer held or settling is {1e3 * max(held):.2f} mm and the "
           f"thinnest that flows {1e3 * min(flows):.2f} mm: the SPH stopping height lies "
           f"between them, {max(held) / h_stop:.2f} to {min(flows) / h_stop:.2f} h_stop.")
+# The figure: max speed against time, one panel per A, one line per thickness.
+import matplotlib  # noqa: E402
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+fig, axes = plt.subplots(1, 2, figsize=(8, 3.2), sharey=True)
+heights = sorted({H for _, H, *_ in rows})
+cmap = plt.get_cmap("viridis")
+for ax, A in zip(axes, (0.0, 0.48)):
+    for k, H in enumerate(heights):
+        m = re.compile(rf"A{A:g}_rows(\d+)")
+        for run in glob.glob(f"{out}/A{A:g}_rows*/"):
+            n = int(m.search(run).group(1))
+            sc = tomllib.load(open(f"{run}/scene.resolved.toml", "rb"))
+            if abs(n * sc["discretisation"]["dx"] - H) > 1e-9:
+                continue
+            v = speeds(run)
+            t = [x for x in sorted(v) if v[x] > 0]  # not the row at rest (log scale)
+            ax.plot(t, [1e3 * v[x] for x in t], color=cmap(k / max(1, len(heights) - 1)),
+                    label=f"H = {1e3 * H:.1f} mm ({H / h_stop:.2f} h_stop)")
+    ax.set_yscale("log")
+    ax.set_xlabel("t [s]")
+    ax.set_title("local mu(I) (A = 0)" if A == 0 else "nonlocal, A = 0.48", fontsize=9)
+axes[0].set_ylabel("max speed [mm/s]")
+axes[0].legend(fontsize=6.5, loc="lower right")
+fig.tight_layout()
+fig.savefig("docs/figures/hstop_speeds.png", dpi=110)
+print("\n![speeds](figures/hstop_speeds.png)\n\n*Largest speed of each layer against time "
+      "(log scale): with the local law every layer keeps accelerating; with the nonlocal "
+      "law the thin ones level off at the creep of the viscosity cap.*")
+
 print("\nWhat the table does not settle: one slope (tan theta - mu_s = 0.02) and one spacing "
       "(h_stop is 8 spacings); layers whose speed still grows slowly at 1.5 s near h_stop "
       "(the 6 mm one, at 0.98 h_stop, grows 13 % in its last half second, against 37 % "
