@@ -109,6 +109,10 @@ add_test(NAME "regression: granular collapse (mu(I), mDBC walls, l0/20): run-out
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/granular_band.sh $<TARGET_FILE:sedisph>
                  $<TARGET_FILE:sedisph-post> ${CMAKE_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/granular_band)
+add_test(NAME "regression: granular collapse (nonlocal fluidity, l0/20): run-out inside the published band"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/granular_band.sh $<TARGET_FILE:sedisph>
+                 $<TARGET_FILE:sedisph-post> ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/granular_band_nonlocal scene_nonlocal.toml)
 
 # A real coarse dam break through every sedisph-post subcommand (and ParaView's client on
 # the view.py that `paraview` writes, where pvpython is available).

@@ -11,10 +11,13 @@
 # spacings (1.5 dx = 0.125 h0 here). The band's lower edge is 0.45a below, its upper edge
 # 0.15a above. How much of this is mu_s: with Jop et al.'s mu_s = 0.38 (6 % less) the run
 # gives 1.74a here and 1.90a at l0/30 (cases/granular_collapse_lajeunesse/README.md, "mu_s").
+# A fifth argument names another scene of the case: scene_nonlocal.toml, the nonlocal
+# fluidity law with mu(I) as its local law, measured 1.67a, H = 0.898 h0 here (1.2 dx
+# lowered), 1.72a at l0/30 and 1.64a, H = 0.969 h0 at l0/40 (README, "The nonlocal law").
 set -euo pipefail
-bin=$1 post=$2 src=$3 work=$4
+bin=$1 post=$2 src=$3 work=$4 scene=${5:-scene_mu_i.toml}
 rm -rf "$work" && mkdir -p "$work"
-"$bin" run "$src/cases/granular_collapse_lajeunesse/scene_mu_i.toml" -o "$work/run" -q \
+"$bin" run "$src/cases/granular_collapse_lajeunesse/$scene" -o "$work/run" -q \
     --set discretisation.dx=0.00265 --set time.end=0.5
 "$post" -q compare "$work/run" --case "$src/cases/granular_collapse_lajeunesse"
 grep -q '"pass": true' "$work/run/metrics.json"
