@@ -63,6 +63,8 @@ class Writer {
         raw(&v, sizeof v);
     }
     void raw(const void* p, std::size_t n) {
+        if (n == 0) // an empty array's data() may be null
+            return;
         hash_ = fnv1a64(p, n, hash_);
         if (sink_)
             sink_->write(static_cast<const char*>(p), static_cast<std::streamsize>(n));
@@ -98,6 +100,8 @@ class Reader {
     void raw(void* p, std::size_t n) {
         if (n > end_ - pos_)
             fail("truncated");
+        if (n == 0) // an empty array's data() may be null, which memcpy may not take
+            return;
         std::memcpy(p, b_.data() + pos_, n);
         pos_ += n;
     }
