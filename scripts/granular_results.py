@@ -206,16 +206,18 @@ for run in sorted(glob.glob(f"{out}/*/")):
     stop = t[above[-1] + 1] if above[-1] + 1 < len(t) else float("nan")
     L, H = float(fr[-1]["x_front_m"]), float(fr[-1]["height_back_m"])
     L99 = mass_quantile_x(run, 0.99, scene["discretisation"]["dx"])
-    if ph["friction_law"] == "mu_i":
+    if ph["friction_law"] in ("mu_i", "nonlocal"):
         dx = scene["discretisation"]["dx"]
         tails.append((name, dx, gate_wall(scene), tail_origin(run, dx), deposit_thickness(run)))
-    mus = f"{ph['mu_s']:g}, {ph['mu_2']:g}" if ph["friction_law"] == "mu_i" else "-"
+    mus = f"{ph['mu_s']:g}, {ph['mu_2']:g}" if ph["friction_law"] in ("mu_i", "nonlocal") else "-"
+    # The nonlocal law's stress is not a function of |gd| and p alone: no nu for it.
+    nu = "-" if ph["friction_law"] == "nonlocal" else f"{rate_sensitivity(run, ph):.2g}"
     print(f"| {name} | {1e3 * scene['discretisation']['dx']:.3g} | {ph['friction_law']} | "
           f"{mus} | {ph['mu0']:g} | {ph['m']:g} | {ph['eta_max']:g} | {ph['friction_angle']:g} | "
           f"{phys['rheology_form']} | {phys['viscosity_average']} | "
           f"{scene['motion'][0]['velocity'][1]:g} | {gate_wall(scene)} | {L:.4f} | "
           f"{(L - l0) / l0 / a:.2f} | {H / h0:.2f} | {(L99 - l0) / l0 / a:.2f} | {stop:.2f} | "
-          f"{rate_sensitivity(run, ph):.2g} | {s['steps']} | {s['wall_seconds']:.0f} |")
+          f"{nu} | {s['steps']} | {s['wall_seconds']:.0f} |")
 
 # The l0/80 runs take 1-1.5 hours each (--finest); where their folders are not here, their
 # rows as measured from 2026-12-21 to 2026-12-24 with the solver of 1b19d14 (every solver
@@ -266,7 +268,7 @@ for name in archived:
 
 # The deposits' front parts: final free surfaces of the mu(I) runs at each spacing.
 prof = [(name, dx, wall) for name, dx, wall, _, thick in tails
-        if thick is not None and name.split("_", 1)[1] in ("mu_i", "mu_i_gate_friction")]
+        if thick is not None and name.split("_", 1)[1] in ("mu_i", "mu_i_gate_friction", "nonlocal")]
 if prof:
     fig, ax = plt.subplots(figsize=(8, 3.0))
     spacings = sorted({dx for _, dx, _ in prof}, reverse=True)
@@ -275,8 +277,9 @@ if prof:
         names, t = sphrun.table(f"{out}/{name}/surface_final.csv")
         m = t[:, names.index("line")] == 0
         ax.plot(1e3 * t[m, names.index("x_m")], 1e3 * t[m, names.index("y_m")], lw=1,
-                color=colours[dx], ls="-" if wall == "free-slip" else "--",
-                label=f"l0/{l0 / dx:.0f}, {wall} gate")
+                color=colours[dx],
+                ls="-." if "nonlocal" in name else "-" if wall == "free-slip" else "--",
+                label=f"l0/{l0 / dx:.0f}, {wall} gate" + (", nonlocal" if "nonlocal" in name else ""))
     for k in (1, 2):
         ax.axhline(1e3 * k * D_BEAD, color="0.4", ls=":", lw=0.8)
     ax.axvline(1e3 * l0 * (1 + 1.8 * a), color="k", lw=0.8)
@@ -285,7 +288,7 @@ if prof:
     ax.set_ylim(-0.5, 12)
     ax.set_xlabel("x [mm]")
     ax.set_ylabel("y [mm]")
-    ax.set_title("mu(I) deposits, last frame: the front part (dotted: d and 2d above the bed)",
+    ax.set_title("mu(I) and nonlocal deposits, last frame: the front part (dotted: d and 2d above the bed)",
                  fontsize=9)
     ax.legend(fontsize=7, ncol=2, loc="upper right")
     fig.tight_layout()
@@ -293,7 +296,8 @@ if prof:
     plt.close(fig)
     print(f"\n![deposit fronts](../../docs/figures/granular_tail_profiles{suffix}.png)\n\n"
           "*The deposits' free surfaces near the front, last frame (`sedisph-post surface`), "
-          "mu(I) runs at each spacing here; solid: free-slip gate (the case), dashed: Coulomb gate.*")
+          "mu(I) runs at each spacing here; solid: free-slip gate (the case), dashed: Coulomb gate, "
+          "dash-dotted: the nonlocal law (free-slip gate).*")
 
 # Static core: initial positions coloured by the largest speed each particle reached.
 best = "fine" if os.path.exists(f"{out}/fine/summary.json") else "coarse"

@@ -3,12 +3,14 @@
 # three spacings (l0/20, l0/30, l0/40) and its sensitivity to mu0, m, eta_max, phi, the
 # viscous form, the pair mean and the gate speed (l0/20), the mu(I) variant
 # (scene_mu_i.toml) at the same three spacings, with a free-slip gate and with a frictional
-# one, then results.md and the static-core figure.
+# one, the nonlocal variant (scene_nonlocal.toml) at the same three, then results.md and the
+# static-core figure.
 # --reuse keeps run folders that already hold a summary.json.
 # About 45 minutes on 2 quiet cores without --reuse (2026-12-21: the l0/40 runs 5-8 min
 # each, the l0/30 ones 2.5, the l0/20 ones 0.5-2.5; up to 3x that under load); --no-fine
 # skips the l0/30 and l0/40 runs.
-# --finest adds the mu(I) variant (with the free-slip gate and with a frictional one) and the
+# --finest adds the mu(I) variant (with the free-slip gate and with a frictional one), the
+# nonlocal variant (93 min on 2 threads, 2026-12-24, sharing the cores part of the time) and the
 # mu0 = 1.5 reading at l0/80 (3,840 bead particles) to 0.4 s (the l0/40 deposits are at rest
 # by 0.35 s; their fronts move < 0.03 mm after 0.4 s): 103 and 119 min when the two shared
 # 2 cores (2026-12-18), 69 min for the frictional gate's (2026-12-24, sharing the cores with
@@ -25,6 +27,7 @@ cd "$(dirname "$0")/.."
 BIN=${BIN:-build/bin}
 SCENE=cases/granular_collapse_lajeunesse/scene.toml
 SCENE_MU_I=cases/granular_collapse_lajeunesse/scene_mu_i.toml
+SCENE_NONLOCAL=cases/granular_collapse_lajeunesse/scene_nonlocal.toml
 OUT=runs/granular
 WALLS=${WALLS:-wall_line}
 walls_set=() suffix=""
@@ -58,6 +61,9 @@ run coarse_stress "${coarse[@]}" --set physics.rheology_form=stress
 run coarse_phi30 "${coarse[@]}" --set "phase[0].friction_angle=30.0"
 run coarse_arithmetic "${coarse[@]}" --set physics.viscosity_average=arithmetic
 scene=$SCENE_MU_I run coarse_mu_i "${coarse[@]}"
+# The nonlocal fluidity law (scene_nonlocal.toml: mu(I) as its local law, A = 0.48), here and
+# at every spacing: does a grain-scale length stop the l0/80 sheet? (README, "Nonlocal".)
+scene=$SCENE_NONLOCAL run coarse_nonlocal "${coarse[@]}"
 scene=$SCENE_MU_I run coarse_mu_i_arithmetic "${coarse[@]}" --set physics.viscosity_average=arithmetic
 # mu(I) with Jop et al.'s own glass beads' mu_s = 0.38, mu_2 = 0.64 in place of tan 22 deg
 # (README, "mu_s"), here and at l0/30 and l0/40.
@@ -79,6 +85,7 @@ if [[ $fine == yes ]]; then
     # (README: it runs out less than the 0.15 reading, but past the band at both spacings).
     run fine_mu0_1.5 --set time.end=0.5 --set "phase[0].mu0=1.5"
     scene=$SCENE_MU_I run fine_mu_i --set time.end=0.5
+    scene=$SCENE_NONLOCAL run fine_nonlocal --set time.end=0.5
     scene=$SCENE_MU_I run fine_mu_i_gate_friction --set time.end=0.5 "${gate_friction[@]}"
     scene=$SCENE_MU_I run fine_mu_i_jop --set time.end=0.5 "${jop[@]}"
     # The stress form of the viscous term, the closest of the method's variants at l0/20:
@@ -91,6 +98,7 @@ if [[ $fine == yes ]]; then
     mid_dx=(--set discretisation.dx=0.0017666666666666666 --set time.end=0.5)
     run mid "${mid_dx[@]}"
     scene=$SCENE_MU_I run mid_mu_i "${mid_dx[@]}"
+    scene=$SCENE_NONLOCAL run mid_nonlocal "${mid_dx[@]}"
     scene=$SCENE_MU_I run mid_mu_i_gate_friction "${mid_dx[@]}" "${gate_friction[@]}"
     scene=$SCENE_MU_I run mid_mu_i_jop "${mid_dx[@]}" "${jop[@]}"
 fi
@@ -100,6 +108,7 @@ if [[ $finest == yes ]]; then
     # its two readings: do they converge? (Last run with the walls and mu_s before 2026-12-24.)
     finest_dx=(--set discretisation.dx=0.0006625 --set time.end=0.4)
     scene=$SCENE_MU_I run finest_mu_i "${finest_dx[@]}"
+    scene=$SCENE_NONLOCAL run finest_nonlocal "${finest_dx[@]}"
     scene=$SCENE_MU_I run finest_mu_i_gate_friction "${finest_dx[@]}" "${gate_friction[@]}"
     run finest_mu0_1.5 "${finest_dx[@]}" --set "phase[0].mu0=1.5"
 fi
