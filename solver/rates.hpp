@@ -230,9 +230,6 @@ struct RatesLoop {
                     out.eta_wall[i] = std::min(e_w, rh.hbp.eta_max);
                     // Coulomb's bound (cap_wall_friction): the friction coefficient, and
                     // the friction part's share of eta_wall (its yield term less cohesion).
-                    const real tau_f = tau_w - rh.yield_wall.c_cos_phi;
-                    out.wall_mu[i] = p_wall > 0 ? tau_f / p_wall : 0;
-                    out.wall_share[i] = tau_w > 0 && e_w > 0 ? tw.yield / e_w * tau_f / tau_w : 0;
                     if (rh.nonlocal) {
                         // A rough bed carries the stress ratio the particle's fluidity gives,
                         // mu = |gd| / g (the local mu(I) where g is the local fluidity, more
@@ -241,6 +238,11 @@ struct RatesLoop {
                         const real gi = s.g[i];
                         out.wall_mu[i] = gi > 0 ? gd / gi : 0;
                         out.wall_share[i] = gi > 0 && e_w > 0 ? tw.yield / e_w : 0;
+                    } else {
+                        const real tau_f = tau_w - rh.yield_wall.c_cos_phi;
+                        out.wall_mu[i] = p_wall > 0 ? tau_f / p_wall : 0;
+                        out.wall_share[i] =
+                            tau_w > 0 && e_w > 0 ? tw.yield / e_w * tau_f / tau_w : 0;
                     }
                     if (!out.rxx.empty()) { // rheology_form = "stress"
                         const real dv = dudx + dvdy;
