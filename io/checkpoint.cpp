@@ -232,34 +232,34 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& name) 
     if (n_wall > n)
         r.fail("wall count " + std::to_string(n_wall) + " larger than the particle count");
     c.particles.wall_id0 = r.pod<std::uint32_t>();
-    for_each_array(c.particles, [&](const char* expect, auto& a, bool per_wall) {
+    // One stored array: its name and element size, then (optional arrays: its u64 count,
+    // 0 or n) its bytes.
+    auto read_array = [&](const char* expect, auto& a, const std::uint64_t* fixed_len) {
         using T = typename std::decay_t<decltype(a)>::value_type;
-        const std::uint64_t len = per_wall ? n_wall : n;
         if (r.str() != expect)
             r.fail(std::string("expected array ") + expect);
         if (r.pod<std::uint32_t>() != sizeof(T))
             r.fail(std::string("wrong element size of array ") + expect);
+        std::uint64_t len = 0;
+        if (fixed_len) {
+            len = *fixed_len;
+        } else {
+            len = r.pod<std::uint64_t>();
+            if (len != 0 && len != n)
+                r.fail(std::string("array ") + expect + " has " + std::to_string(len) +
+                       " entries, not 0 or the particle count");
+        }
         if (len > r.left() / sizeof(T))
             r.fail(std::string("truncated array ") + expect);
         a.resize(static_cast<std::size_t>(len));
         r.raw(a.data(), a.size() * sizeof(T));
+    };
+    for_each_array(c.particles, [&](const char* expect, auto& a, bool per_wall) {
+        read_array(expect, a, per_wall ? &n_wall : &n);
     });
     if (version >= 3)
-        for_each_optional_array(c.particles, [&](const char* expect, auto& a) {
-            using T = typename std::decay_t<decltype(a)>::value_type;
-            if (r.str() != expect)
-                r.fail(std::string("expected array ") + expect);
-            if (r.pod<std::uint32_t>() != sizeof(T))
-                r.fail(std::string("wrong element size of array ") + expect);
-            const auto len = r.pod<std::uint64_t>();
-            if (len != 0 && len != n)
-                r.fail(std::string("array ") + expect + " has " + std::to_string(len) +
-                       " entries, not 0 or the particle count");
-            if (len > r.left() / sizeof(T))
-                r.fail(std::string("truncated array ") + expect);
-            a.resize(static_cast<std::size_t>(len));
-            r.raw(a.data(), a.size() * sizeof(T));
-        });
+        for_each_optional_array(
+            c.particles, [&](const char* expect, auto& a) { read_array(expect, a, nullptr); });
     RunSchedule& s = c.schedule;
     s.next_frame = static_cast<long>(r.pod<std::int64_t>());
     s.next_log = static_cast<long>(r.pod<std::int64_t>());
