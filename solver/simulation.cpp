@@ -428,40 +428,43 @@ void Simulation::compute_overburden(const StateView& s) {
     });
 }
 
-real Simulation::stable_dt(DtLimit& limit) const {
+real Simulation::stable_dt(DtLimit& limit, std::size_t& neighbour_sum) const {
+    // One pass over the particles gathers every bound of the step (force, acoustic and
+    // viscous, the fluidity's stiffness) and the neighbour count of the summary; min, max
+    // and an integer sum are exact, so the result is the same for any thread count.
     const real h = ctx_.h;
-    struct MinPair {
-        real f, cv;
+    constexpr real inf = std::numeric_limits<real>::infinity();
+    const bool variable_nu = scene_.non_newtonian() || scene_.multiphase();
+    const bool nonlocal = nonlocal_;
+    struct Bounds {
+        real f, cv, nu, k;
+        std::size_t nb;
     };
-    const MinPair m = parallel_reduce_det(
-        P_.size(),
-        MinPair{std::numeric_limits<real>::infinity(), std::numeric_limits<real>::infinity()},
+    const Bounds m = parallel_reduce_det(
+        P_.size(), Bounds{inf, inf, 0, 0, 0},
         [&](std::size_t i) {
+            Bounds b{inf, inf, 0, nonlocal ? rates_.dg_stiffness[i] : real{0}, 0};
             if (P_.kind[i] != Kind::fluid)
-                return MinPair{std::numeric_limits<real>::infinity(),
-                               std::numeric_limits<real>::infinity()};
+                return b;
             const real a = std::hypot(rates_.ax[i], rates_.ay[i]);
             const real c0 = scene_.phases[P_.phase[i]].c0;
-            return MinPair{a > 0 ? std::sqrt(h / a) : std::numeric_limits<real>::infinity(),
-                           h / (c0 + rates_.max_mu[i])};
+            b.f = a > 0 ? std::sqrt(h / a) : inf;
+            b.cv = h / (c0 + rates_.max_mu[i]);
+            if (variable_nu)
+                b.nu = std::max(rates_.eta[i], rates_.eta_wall[i]) / P_.rho[i];
+            b.nb = rates_.neighbours[i];
+            return b;
         },
-        [](MinPair a, MinPair b) {
-            return MinPair{std::min(a.f, b.f), std::min(a.cv, b.cv)};
+        [](Bounds a, const Bounds& b) {
+            return Bounds{std::min(a.f, b.f), std::min(a.cv, b.cv), std::max(a.nu, b.nu),
+                          std::max(a.k, b.k), a.nb + b.nb};
         });
+    neighbour_sum = m.nb;
     real dt = scene_.cfl * std::min(m.f, m.cv);
     limit = m.f < m.cv ? DtLimit::force : DtLimit::acoustic;
     const bool laminar = scene_.viscosity == ViscosityKind::laminar ||
                          scene_.viscosity == ViscosityKind::laminar_sps;
-    real nu_max = nu_max_;
-    if (scene_.non_newtonian() || scene_.multiphase())
-        nu_max = parallel_reduce_det(
-            P_.size(), real{0},
-            [&](std::size_t i) {
-                return P_.kind[i] == Kind::fluid
-                           ? std::max(rates_.eta[i], rates_.eta_wall[i]) / P_.rho[i]
-                           : real{0};
-            },
-            [](real a, real b) { return std::max(a, b); });
+    const real nu_max = variable_nu ? m.nu : nu_max_;
     if (laminar && nu_max > 0) {
         const real dt_nu = real(0.125) * h * h / nu_max;
         if (dt_nu < dt) {
@@ -469,15 +472,10 @@ real Simulation::stable_dt(DtLimit& limit) const {
             limit = DtLimit::viscous;
         }
     }
-    if (nonlocal_) {
-        // The explicit fluidity update: dt k < 1 (its midpoint scheme is stable to dt k < 2).
-        const real k = parallel_reduce_det(
-            P_.size(), real{0}, [&](std::size_t i) { return rates_.dg_stiffness[i]; },
-            [](real a, real b) { return std::max(a, b); });
-        if (k > 0 && 1 / k < dt) {
-            dt = 1 / k;
-            limit = DtLimit::fluidity;
-        }
+    // The explicit fluidity update: dt k < 1 (its midpoint scheme is stable to dt k < 2).
+    if (nonlocal && m.k > 0 && 1 / m.k < dt) {
+        dt = 1 / m.k;
+        limit = DtLimit::fluidity;
     }
     return dt;
 }
@@ -540,18 +538,13 @@ void Simulation::step(real max_dt) {
     // Forces of state n, then the step they allow.
     evaluate_owned(P_.x.data(), P_.y.data(), P_.vx.data(), P_.vy.data(), P_.rho.data(), P_.p.data(),
                    nonlocal_ ? P_.fluidity.data() : nullptr);
+    DtLimit lim;
+    std::size_t nb = 0;
+    real dt = stable_dt(lim, nb);
     {
-        const auto nb = parallel_reduce_det(
-            n, std::size_t{0},
-            [&](std::size_t i) -> std::size_t {
-                return P_.kind[i] == Kind::fluid ? rates_.neighbours[i] : 0;
-            },
-            std::plus<>{});
         const std::size_t nf = fluid_count();
         mean_neighbours_ = nf ? static_cast<double>(nb) / static_cast<double>(nf) : 0;
     }
-    DtLimit lim;
-    real dt = stable_dt(lim);
     // The floor applies to the step the flow allows, checked before the step is cut short
     // to land on an output or log time (a sliver there would end a healthy run).
     if (!(dt >= scene_.dt_min)) {

@@ -168,7 +168,7 @@ class Simulation {
     /// evaluate() at a state this Simulation owns, after the mDBC wall densities.
     void evaluate_owned(real* x, real* y, real* vx, real* vy, real* rho, real* p,
                         const real* g = nullptr);
-    real stable_dt(DtLimit& limit) const;
+    real stable_dt(DtLimit& limit, std::size_t& neighbour_sum) const;
 
     SceneSpec scene_;
     BuiltScene built_;
