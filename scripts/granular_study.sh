@@ -64,6 +64,11 @@ scene=$SCENE_MU_I run coarse_mu_i "${coarse[@]}"
 # The nonlocal fluidity law (scene_nonlocal.toml: mu(I) as its local law, A = 0.48), here and
 # at every spacing: does a grain-scale length stop the l0/80 sheet? (README, "Nonlocal".)
 scene=$SCENE_NONLOCAL run coarse_nonlocal "${coarse[@]}"
+# A check of the solver, not of the beads: the nonlocal law with ten times the beads' A
+# (A d = 5.5 mm, 2.1 spacings at l0/20 and 4.2 at l0/40), a length the lattice resolves at
+# every spacing. Does the run-out then converge with dx? (README, "A resolved length".)
+nonlocal_A=(--set "phase[0].nonlocal_amplitude=4.8")
+scene=$SCENE_NONLOCAL run coarse_nonlocal_A4.8 "${coarse[@]}" "${nonlocal_A[@]}"
 scene=$SCENE_MU_I run coarse_mu_i_arithmetic "${coarse[@]}" --set physics.viscosity_average=arithmetic
 # mu(I) with Jop et al.'s own glass beads' mu_s = 0.38, mu_2 = 0.64 in place of tan 22 deg
 # (README, "mu_s"), here and at l0/30 and l0/40.
@@ -86,6 +91,7 @@ if [[ $fine == yes ]]; then
     run fine_mu0_1.5 --set time.end=0.5 --set "phase[0].mu0=1.5"
     scene=$SCENE_MU_I run fine_mu_i --set time.end=0.5
     scene=$SCENE_NONLOCAL run fine_nonlocal --set time.end=0.5
+    scene=$SCENE_NONLOCAL run fine_nonlocal_A4.8 --set time.end=0.5 "${nonlocal_A[@]}"
     scene=$SCENE_MU_I run fine_mu_i_gate_friction --set time.end=0.5 "${gate_friction[@]}"
     scene=$SCENE_MU_I run fine_mu_i_jop --set time.end=0.5 "${jop[@]}"
     # The stress form of the viscous term, the closest of the method's variants at l0/20:
@@ -99,6 +105,7 @@ if [[ $fine == yes ]]; then
     run mid "${mid_dx[@]}"
     scene=$SCENE_MU_I run mid_mu_i "${mid_dx[@]}"
     scene=$SCENE_NONLOCAL run mid_nonlocal "${mid_dx[@]}"
+    scene=$SCENE_NONLOCAL run mid_nonlocal_A4.8 "${mid_dx[@]}" "${nonlocal_A[@]}"
     scene=$SCENE_MU_I run mid_mu_i_gate_friction "${mid_dx[@]}" "${gate_friction[@]}"
     scene=$SCENE_MU_I run mid_mu_i_jop "${mid_dx[@]}" "${jop[@]}"
 fi
@@ -112,6 +119,10 @@ if [[ $finest == yes ]]; then
     # its peak, falling by a third per 0.02 s): to 0.5 s, some 25 min more (run to 0.4 s
     # first and extended by `sedisph resume --end 0.5` on 2026-12-24).
     scene=$SCENE_NONLOCAL run finest_nonlocal "${finest_dx[@]}" --set time.end=0.5
+    # The resolved-length check at l0/80 (A d = 8.3 spacings), to 0.25 s: at l0/40 that
+    # deposit's front moves 0.2 mm (0.007a) after 0.25 s. About an hour on one thread.
+    scene=$SCENE_NONLOCAL run finest_nonlocal_A4.8 "${finest_dx[@]}" --set time.end=0.25 \
+        "${nonlocal_A[@]}"
     scene=$SCENE_MU_I run finest_mu_i_gate_friction "${finest_dx[@]}" "${gate_friction[@]}"
     run finest_mu0_1.5 "${finest_dx[@]}" --set "phase[0].mu0=1.5"
 fi
