@@ -279,7 +279,7 @@ def main():
     for k, t in enumerate((0.8, 0.9, 1.0)):
         xs = np.linspace(0, 1.6, 2)
         ax[k].fill_between(xs, 0.0, bed(xs), color="0.85", lw=0)
-        for a, colour in zip(res, ("C1", "C0", "C2", "C3")):
+        for a, colour in zip(res, ("C1", "C0", "C2", "C3", "C4")):
             if t > a["rows"][-1]["t"] + 1e-9:
                 continue
             pts = a["iface"][nearest(a["iface"], t)]

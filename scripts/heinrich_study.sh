@@ -8,9 +8,9 @@
 # --reuse keeps run folders that already hold a summary.json. About 15 minutes on 2 cores
 # without --fine (dx = 0.02 to 4 s: ~10 of them); --fine adds dx = 0.01 to t = 4 s like the
 # others (53,321 particles, ~70,000 steps), about 45 minutes more; --finest adds dx = 0.007
-# to t = 0.9 s (107,557 particles: when do the two humps appear? results.md), ~40 minutes;
-# 0.007 m does not divide the tank's 1.6 m and 4 m (the builder warns: the still water
-# stands 3 mm high), which matters little for the slide's surface it is run for.
+# and 0.00625 to t = 0.9 s (107,557 and ~135,000 particles: when do the two humps appear?
+# results.md), ~40 and ~60 minutes; 0.007 m does not divide the tank's 1.6 m and 4 m (the
+# builder warns: the still water stands 3 mm high), 0.00625 m (1/160 m) does.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=${BIN:-build/bin} # BIN=DIR: binaries from DIR (a copy, safe from rebuilds)
@@ -30,7 +30,7 @@ mkdir -p "$OUT" docs/figures
 # phiNN, its friction angle (the scene's 22 deg by default)
 runs=(dx0.02 dx0.04 dx0.04_overburden dx0.04_total dx0.04_phi30)
 [[ $fine == yes ]] && runs+=(dx0.01)
-[[ $finest == yes ]] && runs+=(dx0.007)
+[[ $finest == yes ]] && runs+=(dx0.007 dx0.00625)
 for name in "${runs[@]}"; do
     dx=${name#dx}
     yp=effective phi=()
@@ -38,7 +38,7 @@ for name in "${runs[@]}"; do
     [[ $yp == phi* ]] && phi=(--set "phase[1].friction_angle=${yp#phi}.0") yp=effective
     if [[ $reuse == no || ! -f $OUT/$name/summary.json ]]; then
         end=()
-        [[ $dx == 0.007 ]] && end=(--set time.end=0.9) # the humps around 0.8 s only
+        [[ $dx == 0.007 || $dx == 0.00625 ]] && end=(--set time.end=0.9) # the humps around 0.8 s
         $BIN/sedisph run "$SCENE" -o "$OUT/$name" --overwrite -q --set discretisation.dx=$dx \
             --set "phase[1].yield_pressure=$yp" "${phi[@]}" "${end[@]}"
     fi
