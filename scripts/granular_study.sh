@@ -119,10 +119,6 @@ if [[ $finest == yes ]]; then
     # its peak, falling by a third per 0.02 s): to 0.5 s, some 25 min more (run to 0.4 s
     # first and extended by `sedisph resume --end 0.5` on 2026-12-24).
     scene=$SCENE_NONLOCAL run finest_nonlocal "${finest_dx[@]}" --set time.end=0.5
-    # The resolved-length check at l0/80 (A d = 8.3 spacings), to 0.25 s: at l0/40 that
-    # deposit's front moves 0.2 mm (0.007a) after 0.25 s. About an hour on one thread.
-    scene=$SCENE_NONLOCAL run finest_nonlocal_A4.8 "${finest_dx[@]}" --set time.end=0.25 \
-        "${nonlocal_A[@]}"
     scene=$SCENE_MU_I run finest_mu_i_gate_friction "${finest_dx[@]}" "${gate_friction[@]}"
     run finest_mu0_1.5 "${finest_dx[@]}" --set "phase[0].mu0=1.5"
 fi
