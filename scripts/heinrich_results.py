@@ -207,6 +207,32 @@ def humps(iface_pts, dx):
     return len(peaks), (xs, top, peaks)
 
 
+# The wedge's initial footprint ends at its vertical face, x = 0.75 m; what is left of it on
+# the slope behind the front lobe (the second hump when there is one) lies above x = 0.35 m.
+UPPER_X = (0.35, 0.75)
+
+
+def upper_dip(iface_pts, dx):
+    """How deep the sediment surface dips between the wedge's upper part (a local maximum at
+    UPPER_X[0] < x < UPPER_X[1]) and the front lobe (the highest point beyond UPPER_X[1]), on
+    humps()' profile: (dip [m], x of that maximum [m]), the deepest such dip, or (0, None).
+    humps() counts the upper part as a hump of its own once this reaches 1.5 dx."""
+    n, info = humps(iface_pts, dx)
+    if info is None:
+        return 0.0, None
+    xs, top, _ = info
+    beyond = np.nonzero(xs >= UPPER_X[1])[0]
+    if len(beyond) == 0:
+        return 0.0, None
+    kf = beyond[np.argmax(top[beyond])]
+    best = (0.0, None)
+    for k in np.nonzero((xs > UPPER_X[0]) & (xs < UPPER_X[1]))[0]:
+        d = float(top[k] - top[k:kf + 1].min())
+        if d > best[0]:
+            best = (d, float(xs[k]))
+    return best
+
+
 def first_two_humps(a):
     """The first frame time at which the sediment surface of run a has two humps or more
     (humps() above), or None."""
@@ -422,6 +448,27 @@ def main():
         first = first_two_humps(a)
         p(f"| {os.path.basename(a['run'])} | " + " | ".join(cells) +
           f" | {'%g s' % first if first is not None else 'none'} |")
+    p()
+    dip_times = [0.8, 0.85, 0.9, 1.0]
+    p("### The wedge's upper part: its dip before the front lobe")
+    p()
+    p(f"How deep the sediment surface dips between a local maximum over the wedge's upper "
+      f"part ({UPPER_X[0]:g} m < x < {UPPER_X[1]:g} m, the wedge's footprint) and the front "
+      f"lobe beyond x = {UPPER_X[1]:g} m, in cm, with that maximum's x [m]; the hump measure "
+      f"above counts the upper part as a second hump once the dip reaches 1.5 dx (the last "
+      f"column).")
+    p()
+    p("| run | " + " | ".join(f"{t:g} s" for t in dip_times) + " | 1.5 dx [cm] |")
+    p("|---|" + "---|" * (len(dip_times) + 1))
+    for a in res:
+        cells = []
+        for t in dip_times:
+            if t > a["rows"][-1]["t"] + 1e-9:
+                cells.append("-")
+                continue
+            d, x = upper_dip(a["iface"][nearest(a["iface"], t)], a["dx"])
+            cells.append("0" if x is None else f"{100 * d:.1f} ({x:.2f})")
+        p(f"| {os.path.basename(a['run'])} | " + " | ".join(cells) + f" | {150 * a['dx']:.3g} |")
     p()
     p(f"Machine: {os.uname().nodename}, {os.cpu_count()} cores; threads and end time as in each run's summary.json.")
 
