@@ -233,6 +233,16 @@ def upper_dip(iface_pts, dx):
     return best
 
 
+def first_upper_hump(a):
+    """The first frame time at which the wedge's upper part is a hump of its own on run a's
+    sediment surface (upper_dip() >= 1.5 dx), or None, looking from 0.4 s on (before, most
+    of the wedge is still in its footprint and dips within it are the slide's start, not a
+    body left behind). Unlike first_two_humps() it does not count two maxima on the front's
+    nose."""
+    return next((t for t in sorted(a["iface"])
+                 if t >= 0.4 - 1e-9 and upper_dip(a["iface"][t], a["dx"])[0] >= 1.5 * a["dx"]), None)
+
+
 def first_two_humps(a):
     """The first frame time at which the sediment surface of run a has two humps or more
     (humps() above), or None."""
@@ -358,8 +368,13 @@ def main():
         t = first_two_humps(a)
         return "none" if t is None else f"{t:g} s"
 
-    later = "".join(f"; at dx = {a['dx']:g} m the first frame with two is {first_text(a)}"
-                    for a in finer)
+    def upper_text(a):
+        t = first_upper_hump(a)
+        return ("is not a hump of its own by %g s" % a["rows"][-1]["t"] if t is None
+                else f"is a hump of its own from {t:g} s")
+
+    later = "".join(f"; at dx = {a['dx']:g} m the first frame with two is {first_text(a)} "
+                    f"and the upper part {upper_text(a)}" for a in finer)
     p(f"| two humps on the sediment surface by 0.8 s | {nh} local maxima of the interface height "
       f"above the slope (prominence >= 1.5 dx) at 0.8 s; the first frame with two is "
       f"{first_text(ref)}{later} "
@@ -455,11 +470,13 @@ def main():
     p(f"How deep the sediment surface dips between a local maximum over the wedge's upper "
       f"part ({UPPER_X[0]:g} m < x < {UPPER_X[1]:g} m, the wedge's footprint) and the front "
       f"lobe beyond x = {UPPER_X[1]:g} m, in cm, with that maximum's x [m]; the hump measure "
-      f"above counts the upper part as a second hump once the dip reaches 1.5 dx (the last "
-      f"column).")
+      f"above counts the upper part as a second hump once the dip reaches 1.5 dx; the last "
+      f"column is the first frame (0.05 s apart, from 0.4 s on) where it does. The hump count's first frame "
+      f"with two can come earlier: two maxima a few cm apart on the front's nose also count.")
     p()
-    p("| run | " + " | ".join(f"{t:g} s" for t in dip_times) + " | 1.5 dx [cm] |")
-    p("|---|" + "---|" * (len(dip_times) + 1))
+    p("| run | " + " | ".join(f"{t:g} s" for t in dip_times) +
+      " | 1.5 dx [cm] | upper part a hump of its own from |")
+    p("|---|" + "---|" * (len(dip_times) + 2))
     for a in res:
         cells = []
         for t in dip_times:
@@ -468,7 +485,9 @@ def main():
                 continue
             d, x = upper_dip(a["iface"][nearest(a["iface"], t)], a["dx"])
             cells.append("0" if x is None else f"{100 * d:.1f} ({x:.2f})")
-        p(f"| {os.path.basename(a['run'])} | " + " | ".join(cells) + f" | {150 * a['dx']:.3g} |")
+        first = first_upper_hump(a)
+        p(f"| {os.path.basename(a['run'])} | " + " | ".join(cells) + f" | {150 * a['dx']:.3g} | "
+          f"{'%g s' % first if first is not None else 'not by %g s' % a['rows'][-1]['t']} |")
     p()
     p(f"Machine: {os.uname().nodename}, {os.cpu_count()} cores; threads and end time as in each run's summary.json.")
 
