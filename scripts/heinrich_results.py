@@ -451,15 +451,17 @@ def main():
     p()
     p("| run | " + " | ".join(f"{t:g} s" for t in times) + " | first frame with two |")
     p("|---|" + "---|" * (len(times) + 1))
+    def over_time(a, ts, cell):
+        """cell(interface points nearest t, dx) for each t of ts, "-" past the run's end."""
+        return [cell(a["iface"][nearest(a["iface"], t)], a["dx"])
+                if t <= a["rows"][-1]["t"] + 1e-9 else "-" for t in ts]
+
+    def hump_cell(pts, dx):
+        n, info = humps(pts, dx)
+        return str(n) if n < 2 else f"{n}: " + ", ".join(f"({x:.2f}, {h:.2f})" for x, h in info[2])
+
     for a in res:
-        cells = []
-        for t in times:
-            if t > a["rows"][-1]["t"] + 1e-9:
-                cells.append("-")
-                continue
-            n, info = humps(a["iface"][nearest(a["iface"], t)], a["dx"])
-            cells.append(str(n) if n < 2 else
-                         f"{n}: " + ", ".join(f"({x:.2f}, {h:.2f})" for x, h in info[2]))
+        cells = over_time(a, times, hump_cell)
         first = first_two_humps(a)
         p(f"| {os.path.basename(a['run'])} | " + " | ".join(cells) +
           f" | {'%g s' % first if first is not None else 'none'} |")
@@ -477,14 +479,12 @@ def main():
     p("| run | " + " | ".join(f"{t:g} s" for t in dip_times) +
       " | 1.5 dx [cm] | upper part a hump of its own from |")
     p("|---|" + "---|" * (len(dip_times) + 2))
+    def dip_cell(pts, dx):
+        d, x = upper_dip(pts, dx)
+        return "0" if x is None else f"{100 * d:.1f} ({x:.2f})"
+
     for a in res:
-        cells = []
-        for t in dip_times:
-            if t > a["rows"][-1]["t"] + 1e-9:
-                cells.append("-")
-                continue
-            d, x = upper_dip(a["iface"][nearest(a["iface"], t)], a["dx"])
-            cells.append("0" if x is None else f"{100 * d:.1f} ({x:.2f})")
+        cells = over_time(a, dip_times, dip_cell)
         first = first_upper_hump(a)
         p(f"| {os.path.basename(a['run'])} | " + " | ".join(cells) + f" | {150 * a['dx']:.3g} | "
           f"{'%g s' % first if first is not None else 'not by %g s' % a['rows'][-1]['t']} |")
