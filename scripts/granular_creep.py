@@ -11,6 +11,7 @@ fast the column gives after the gate opens is what moves with the spacing.
 import argparse
 import os
 import sys
+import tomllib
 
 import numpy as np
 
@@ -42,11 +43,8 @@ def main():
           "| median downward speed, x >= 40 mm [mm/s] |")
     print("|---|---|---|---|---|---|---|")
     for run in a.runs:
-        dx = None
-        for line in open(os.path.join(run, "scene.resolved.toml")):
-            if line.strip().startswith("dx ="):
-                dx = float(line.split("=")[1].split("#")[0])
-                break
+        with open(os.path.join(run, "scene.resolved.toml"), "rb") as f:
+            dx = tomllib.load(f)["discretisation"]["dx"]
         t, gd, g, v, down = creep(run, a.time)
         print(f"| {run} | {1e3 * dx:.3g} | {t:g} | {gd:.3g} | {'-' if g is None else '%.3g' % g} "
               f"| {1e3 * v:.3g} | {1e3 * down:.3g} |")
