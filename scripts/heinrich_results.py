@@ -217,7 +217,7 @@ def upper_dip(iface_pts, dx):
     UPPER_X[0] < x < UPPER_X[1]) and the front lobe (the highest point beyond UPPER_X[1]), on
     humps()' profile: (dip [m], x of that maximum [m]), the deepest such dip, or (0, None).
     humps() counts the upper part as a hump of its own once this reaches 1.5 dx."""
-    n, info = humps(iface_pts, dx)
+    _, info = humps(iface_pts, dx)
     if info is None:
         return 0.0, None
     xs, top, _ = info
@@ -462,9 +462,7 @@ def main():
 
     for a in res:
         cells = over_time(a, times, hump_cell)
-        first = first_two_humps(a)
-        p(f"| {os.path.basename(a['run'])} | " + " | ".join(cells) +
-          f" | {'%g s' % first if first is not None else 'none'} |")
+        p(f"| {os.path.basename(a['run'])} | " + " | ".join(cells) + f" | {first_text(a)} |")
     p()
     dip_times = [0.8, 0.85, 0.9, 1.0]
     p("### The wedge's upper part: its dip before the front lobe")
